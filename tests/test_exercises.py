@@ -80,9 +80,9 @@ def test_bug_hunt_finds_a_non_converging_scheme():
     assert r["order_fd_paper"] > 0.8
     assert r["suspect"][-1] > 10 * r["fd-paper"][-1]
     # the suspect really differs from the paper's scheme as written
-    from impactlab.fd import _grid_reference
+    from impactlab.fd import reference_grid
 
-    ref = _grid_reference(PRESETS["fig4"], "fd-paper", 0.05, n_steps=60)
+    ref = reference_grid(PRESETS["fig4"], "fd-paper", 0.05, n_steps=60)
     sus = E.suspect_solver(PRESETS["fig4"], 0.05, 3.0)
     assert np.max(np.abs(ref["P0"] - sus["P0"])) > 1e-3
 

@@ -19,13 +19,13 @@ from impactlab import Params, preset
 from impactlab.fd import (
     METHODS,
     FDSolution,
-    _grid_reference,
-    _grid_step,
     cells_per_half,
     convergence_rates,
     fit_order,
+    grid_step,
     hermite_mesh,
     hermite_propagator,
+    reference_grid,
     solve_fd,
 )
 from impactlab.presets import PRESETS
@@ -92,7 +92,7 @@ def test_transport_is_exact_dalembert(v_const):
     assert abs(w[0]) < 1e-300 and abs(s[-1]) < 1e-16  # the profile meets the walls
     n_steps = 137  # more than one traversal 0 -> 1/2 -> 0 (100 steps), several reflections
     for _ in range(n_steps):
-        s, w = _grid_step(s, w, v_const, v_const)
+        s, w = grid_step(s, w, v_const, v_const)
     w_ex, s_ex = _dalembert(w0, s0, x, n_steps / (2 * M))
     assert np.max(np.abs(w - w_ex)) < 1e-14
     assert np.max(np.abs(s - s_ex)) < 1e-14
@@ -123,7 +123,7 @@ def test_grid_is_the_characteristic_formula_for_a_prescribed_container():
     s = np.zeros(M + 1)
     w = np.zeros(M + 1)
     for n in range(173):
-        s, w = _grid_step(s, w, vfun(n * dt), vfun((n + 1) * dt))
+        s, w = grid_step(s, w, vfun(n * dt), vfun((n + 1) * dt))
         t = (n + 1) * dt
         P = 0.5 * (g(t - x) - g(t - 1 + x))
         assert np.max(np.abs(-s - P)) < 1e-13, n
@@ -137,7 +137,7 @@ def test_grid_is_the_characteristic_formula_for_a_prescribed_container():
 def test_fast_equals_literal_grid(name, method):
     p = preset(name)
     dt, T = 0.01, 60.0
-    lit = _grid_reference(p, method, dt, n_steps=round(T / dt), store_field=True)
+    lit = reference_grid(p, method, dt, n_steps=round(T / dt), store_field=True)
     fast = solve_fd(p, method, dt, t_end=T, store_field=True, field_every=7)
     assert fast.t.size == lit["t"].size
     np.testing.assert_array_equal(fast.t, lit["t"])
@@ -154,12 +154,12 @@ def test_fast_equals_literal_grid(name, method):
 def test_literal_grid_runs_the_improved_start_step():
     """fd-improved's first step is (41)-(42), i.e. identical to fd-paper's."""
     p = preset("fig6")
-    a = _grid_reference(p, "fd-paper", 0.05, n_steps=1)
-    b = _grid_reference(p, "fd-improved", 0.05, n_steps=1)
+    a = reference_grid(p, "fd-paper", 0.05, n_steps=1)
+    b = reference_grid(p, "fd-improved", 0.05, n_steps=1)
     for q in ("u", "v", "a", "P0"):
         assert a[q][1] == b[q][1]
-    c = _grid_reference(p, "fd-improved", 0.05, n_steps=3)
-    d = _grid_reference(p, "fd-paper", 0.05, n_steps=3)
+    c = reference_grid(p, "fd-improved", 0.05, n_steps=3)
+    d = reference_grid(p, "fd-paper", 0.05, n_steps=3)
     assert c["v"][3] != d["v"][3]
 
 

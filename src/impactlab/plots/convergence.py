@@ -26,7 +26,7 @@ import time
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..fd import METHODS, _grid_reference, cells_per_half, convergence_rates, fit_order, solve_fd
+from ..fd import METHODS, cells_per_half, convergence_rates, fit_order, reference_grid, solve_fd
 from ..fd_errors import HERMITE_PLAIN, THREE_FIGURES
 from ..params import Params
 
@@ -512,7 +512,7 @@ def time_solvers(params: Params, dts, t_end: float = 1.0, methods=("fd-improved"
     methods : sequence of str
         Delay-line solvers timed with :func:`impactlab.fd.solve_fd`.
     literal : bool
-        Also time the literal grid scheme :func:`impactlab.fd._grid_reference`
+        Also time the literal grid scheme :func:`impactlab.fd.reference_grid`
         (``fd-improved``), whose every step updates all L = 1/(2 dt) + 1 cells.
     repeat : int
         Each run is repeated and the fastest time kept.
@@ -535,7 +535,7 @@ def time_solvers(params: Params, dts, t_end: float = 1.0, methods=("fd-improved"
     runners = {m: (lambda dt, n, m=m: solve_fd(params, m, dt, t_end=t_end)) for m in methods}
     if literal:
         runners["literal grid (fd-improved)"] = (
-            lambda dt, n: _grid_reference(params, "fd-improved", dt, n_steps=int(n)))
+            lambda dt, n: reference_grid(params, "fd-improved", dt, n_steps=int(n)))
     for label, run in runners.items():
         out = []
         for dt, n in zip(dts, steps, strict=True):

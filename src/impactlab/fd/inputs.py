@@ -1,0 +1,68 @@
+"""Input checks and defaults shared by the finite-difference solvers."""
+
+from __future__ import annotations
+
+import math
+
+from ..params import Params, check_real
+
+__all__ = ["METHODS", "cells_per_half", "default_max_time", "check_params", "check_method"]
+
+#: The method names accepted by :func:`solve_fd`.
+METHODS = ("fd-paper", "fd-improved", "fd-hermite")
+
+_DT_RTOL = 1e-9
+
+
+def cells_per_half(dt) -> int:
+    """Return M = 1/(2 dt), the number of cells on 0 <= x <= 1/2, or raise ValueError.
+
+    The scheme needs :math:`\\Delta x = \\Delta t` (eq. (32)) and a grid point at
+    x = 1/2, so ``dt`` must be 1/(2M) for a whole number M >= 1 (checked with a
+    relative tolerance of 1e-9): 0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.005, 0.001, ...
+    """
+    allowed = "0 < dt <= 1/2 with 1/(2 dt) a whole number, e.g. 0.05, 0.01, 0.001"
+    dt = check_real("dt", dt, low=0.0, high=0.5, allowed=allowed)
+    m_real = 0.5 / dt
+    M = round(m_real)
+    if M < 1 or abs(m_real - M) > _DT_RTOL * m_real:
+        raise ValueError(
+            f"dt must divide 1/2 into a whole number of cells ({allowed}); got dt={dt!r}, "
+            f"for which 1/(2 dt) = {m_real:.12g}"
+        )
+    if M > 5_000_000:
+        raise ValueError(f"dt must be at least 1e-7 ({allowed}), got dt={dt!r}")
+    return M
+
+
+def default_max_time(params: Params) -> float:
+    """Default time limit of a solve that stops at the rebound.
+
+    Ten times the rigid-body contact duration :math:`\\pi/(\\omega\\sqrt{1-\\alpha^2})`
+    of eq. (15) when :math:`\\alpha < 1`, clipped to [20, 5000]; 5000 otherwise
+    (an overdamped rigid body never rebounds, and the fluid model may not either).
+    """
+    om, al = params.omega, params.alpha
+    if al < 1.0:
+        tc = math.pi / (om * math.sqrt(1.0 - al * al))
+        return float(min(max(10.0 * tc, 20.0), 5000.0))
+    return 5000.0
+
+
+def check_params(params) -> Params:
+    if isinstance(params, str):
+        from ..presets import preset
+
+        return preset(params)
+    if not isinstance(params, Params):
+        raise ValueError(
+            f"params must be an impactlab.Params or a preset name, got {type(params).__name__}"
+        )
+    return params
+
+
+def check_method(method) -> str:
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    return method
+

@@ -1,0 +1,342 @@
+"""The result type of a finite-difference solve, its extrema and its dense output."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from dataclasses import field as _dc_field
+
+import numpy as np
+
+from ..params import Params
+from .hermite import HERMITE_BASIS, hermite_propagator
+
+__all__ = ["FDSolution", "FDExtremum", "hermite_root"]
+
+
+def _interp_grid(hist: list, tq: np.ndarray, twoM: int) -> list:
+    """Values of grid histories at times tq (checked to lie in [0, t_N] by the caller).
+
+    Exact step values on grid times (within 1e-9 dt); otherwise the Lagrange cubic
+    through the four nearest grid points inside the unit interval [k, k+1]
+    containing t (fewer points only if that interval, or the data, has fewer).
+    """
+    N = hist[0].size - 1
+    pos = tq * twoM  # position in steps
+    near = np.clip(np.rint(pos).astype(np.int64), 0, N)
+    on_grid = np.abs(pos - near) <= 1e-9
+    outs = [np.empty(tq.shape) for _ in hist]
+    for o, y in zip(outs, hist, strict=True):
+        o[on_grid] = y[near[on_grid]]
+    off = ~on_grid
+    if not np.any(off):
+        return outs
+    p = np.clip(pos[off], 0.0, float(N))
+    j = np.clip(np.floor(p).astype(np.int64), 0, N - 1)  # t_j < t < t_j+1
+    lo = (j // twoM) * twoM  # first grid point of the unit interval
+    hi = np.minimum(lo + twoM, N)  # its last (or the last data point)
+    npts = np.minimum(4, hi - lo + 1)
+    start = np.clip(j - 1, lo, hi - npts + 1)
+    nodes = start[:, None] + np.arange(4)[None, :]
+    valid = np.arange(4)[None, :] < npts[:, None]
+    W = np.ones(nodes.shape)
+    for m in range(4):
+        for r in range(4):
+            if r != m:
+                W[:, m] *= np.where(valid[:, r], (p - nodes[:, r]) / (m - r), 1.0)
+    W[~valid] = 0.0
+    nodes = np.minimum(nodes, N)
+    for o, y in zip(outs, hist, strict=True):
+        o[off] = np.sum(W * y[nodes], axis=1)
+    return outs
+
+
+@dataclass(frozen=True)
+class FDExtremum:
+    """An extremum of a grid history: time, value and the grid index it was found at."""
+
+    t: float
+    value: float
+    index: int
+
+
+def hermite_root(u0, u1, v0, v1, h):
+    """Root in [0, h] of the cubic Hermite interpolant of u (u0 > 0 >= u1, slopes v0, v1)."""
+
+    def U(x):
+        s = x / h
+        h00 = (1 + 2 * s) * (1 - s) ** 2
+        h10 = s * (1 - s) ** 2
+        h01 = s * s * (3 - 2 * s)
+        h11 = s * s * (s - 1)
+        return h00 * u0 + h10 * h * v0 + h01 * u1 + h11 * h * v1
+
+    lo, hi = 0.0, h
+    if U(hi) > 0.0:  # the cubic does not change sign: fall back to linear
+        return h * u0 / (u0 - u1)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if U(mid) > 0.0:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= 1e-15 * h:
+            break
+    return 0.5 * (lo + hi)
+
+
+@dataclass(frozen=True, eq=False)
+class FDSolution:
+    """Time histories of a finite-difference solve, on the grid times t_n = n dt.
+
+    Attributes
+    ----------
+    t, u, v, a, P0 : ndarray
+        Grid times and the container displacement, velocity ``v = u_t``,
+        acceleration ``a = u_tt`` and the contrecoup pressure ``P0 = P(0,t)``
+        (``= -s(1,n)``). When the solve stopped at the rebound the last entry is
+        the first step with ``u <= 0`` (just past ``t_contact``).
+    g : ndarray
+        The outgoing wave ``g = v + P0`` at the grid times (``g = V`` for t < 0).
+    method, dt, params :
+        What was solved.
+    t_contact : float or None
+        The rebound time (u returns to 0), interpolated inside the last step by
+        the cubic Hermite interpolant of u from ``u`` and ``v`` at its ends; None
+        if the contact had not ended by the end of the solve.
+    contact_ended : bool
+    stop_reason : {"rebound", "t_end", "max_time"}
+    x, t_field, field : ndarray or None
+        With ``store_field=True``: the x grid on 0 <= x <= 1 (spacing dt), the
+        stored times and ``field[j, i] = P(x_i, t_field[j])``.
+    """
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    P0: np.ndarray
+    g: np.ndarray
+    method: str
+    dt: float
+    params: Params
+    t_contact: float | None
+    contact_ended: bool
+    stop_reason: str
+    x: np.ndarray | None = None
+    t_field: np.ndarray | None = None
+    field: np.ndarray | None = None
+    n_substeps: int = 0
+    _nodes: dict | None = _dc_field(default=None, repr=False)
+
+    def __repr__(self) -> str:
+        tc = "None" if self.t_contact is None else f"{self.t_contact:.10g}"
+        return (f"FDSolution(method={self.method!r}, dt={self.dt!r}, params={self.params!r}, "
+                f"n_steps={self.n_steps}, t_contact={tc}, stop_reason={self.stop_reason!r})")
+
+    # -- basic facts --------------------------------------------------------
+    @property
+    def n_steps(self) -> int:
+        return self.t.size - 1
+
+    @property
+    def cells(self) -> int:
+        """M = 1/(2 dt): cells on 0 <= x <= 1/2 (2M steps per time unit)."""
+        return round(0.5 / self.dt)
+
+    @property
+    def t_stop(self) -> float:
+        """End of the valid range for :meth:`at`: ``t_contact`` if the contact ended,
+        else the last grid time."""
+        return self.t_contact if self.contact_ended else float(self.t[-1])
+
+    def _contact_slice(self) -> slice:
+        if self.contact_ended:
+            n = int(np.searchsorted(self.t, self.t_contact * (1 + 1e-15) + 1e-9 * self.dt,
+                                    side="right"))
+            return slice(0, max(n, 1))
+        return slice(0, self.t.size)
+
+    # -- extrema ------------------------------------------------------------
+    def _extremum(self, y: np.ndarray, j: int, n_valid: int) -> FDExtremum:
+        """Refine a discrete extremum at index j by the parabola through j-1, j, j+1.
+
+        Not refined (the grid value is returned) at the ends of the range and at
+        integer times (kinks, where the extremum may sit on the kink itself), or
+        when the three points are collinear.
+        """
+        twoM = 2 * self.cells
+        t_j, y_j = float(self.t[j]), float(y[j])
+        if j == 0 or j >= n_valid - 1 or j % twoM == 0:
+            return FDExtremum(t_j, y_j, j)
+        ym, yp = float(y[j - 1]), float(y[j + 1])
+        den = ym - 2.0 * y_j + yp
+        if den == 0.0:
+            return FDExtremum(t_j, y_j, j)
+        delta = 0.5 * (ym - yp) / den  # vertex offset in steps, |delta| <= 1/2
+        value = y_j - 0.125 * (ym - yp) ** 2 / den
+        return FDExtremum(t_j + delta * self.dt, value, j)
+
+    @property
+    def p0_min(self) -> FDExtremum:
+        """Most negative P(0,t) over the contact (parabola-refined, see ``_extremum``)."""
+        sl = self._contact_slice()
+        y = self.P0[sl]
+        return self._extremum(self.P0, int(np.argmin(y)), y.size)
+
+    @property
+    def p0_max(self) -> FDExtremum:
+        """Largest P(0,t) over the contact (parabola-refined)."""
+        sl = self._contact_slice()
+        y = self.P0[sl]
+        return self._extremum(self.P0, int(np.argmax(y)), y.size)
+
+    @property
+    def accel_peak(self) -> FDExtremum:
+        """Peak |u_tt| over the contact: signed value and time (parabola-refined on a).
+
+        ``a[0]`` is the :math:`t = 0^+` value :math:`-2\\zeta\\Omega V` (module
+        docstring), so a peak at the impact instant is reported there.
+        """
+        sl = self._contact_slice()
+        y = self.a[sl]
+        return self._extremum(self.a, int(np.argmax(np.abs(y))), y.size)
+
+    def summary(self) -> dict:
+        """Headline numbers as plain Python values (same keys as the exact solution's)."""
+        pm, ap = self.p0_min, self.accel_peak
+        return {
+            "method": self.method,
+            "dt": self.dt,
+            "contact_duration": self.t_contact,
+            "contact_ended": self.contact_ended,
+            "t_end": self.t_stop,
+            "p0_min": pm.value,
+            "t_p0_min": pm.t,
+            "accel_peak": abs(ap.value),
+            "accel_peak_signed": ap.value,
+            "t_accel_peak": ap.t,
+        }
+
+    # -- values at arbitrary times -------------------------------------------
+    def at(self, times, allow_past_end: bool = False) -> dict:
+        """u, v, a and P0 at the given times, as float arrays.
+
+        On a grid time (within 1e-9 dt) the step value is returned exactly.
+        Between steps:
+
+        * ``fd-paper``, ``fd-improved``: the cubic (Lagrange) interpolant through
+          the four nearest grid points *inside the same unit interval* [k, k+1]
+          (k = floor t); the histories are smooth inside a unit interval and
+          kinked at its ends, so this keeps fourth-order interpolation accuracy,
+          more than these methods have (fewer points, hence lower degree, only
+          when the interval has fewer than four grid points, i.e. dt = 1/2, or at
+          the end of the data).
+        * ``fd-hermite``: the method's own dense output: the exact solution of
+          the step's ODE from the preceding mesh node to t, with the step's
+          Hermite-cubic forcing (:func:`hermite_propagator` with the partial
+          step); a = u_tt and P0 follow from it as on the grid. Fourth order
+          like the grid values, and it sees the arrival ringing that no
+          interpolant of the grid values can.
+
+        Raises ``ValueError`` for times < 0 or past :attr:`t_stop` (the rebound
+        when the contact ended), unless ``allow_past_end`` is True, in which case
+        times up to the last grid time are allowed.
+        """
+        tq = np.atleast_1d(np.asarray(times, dtype=float))
+        if not np.all(np.isfinite(tq)):
+            raise ValueError("times must be finite")
+        tol = 1e-9 * self.dt
+        end = float(self.t[-1]) if allow_past_end else self.t_stop
+        if np.any(tq < -tol) or np.any(tq > end + tol):
+            hint = "" if allow_past_end else " (pass allow_past_end=True to go to the last step)"
+            raise ValueError(
+                f"times must lie in 0 <= t <= {end:.10g}{hint}; "
+                f"got {tq.min():.10g}..{tq.max():.10g}"
+            )
+        out = self._values(tq)
+        del out["g"]
+        out["t"] = tq
+        return out
+
+    def _values(self, tq: np.ndarray) -> dict:
+        """u, v, a, P0, g at times in [0, t_N] (no range check)."""
+        keys = ("u", "v", "a", "P0", "g")
+        if self._nodes is None:
+            hist = [self.u, self.v, self.a, self.P0, self.g]
+            return dict(zip(keys, _interp_grid(hist, tq, 2 * self.cells), strict=True))
+        twoM = 2 * self.cells
+        pos = tq * twoM
+        near = np.clip(np.rint(pos).astype(np.int64), 0, self.n_steps)
+        on_grid = np.abs(pos - near) <= 1e-9
+        out = {}
+        hist = {"u": self.u, "v": self.v, "a": self.a, "P0": self.P0, "g": self.g}
+        dense = self._dense(tq[~on_grid]) if np.any(~on_grid) else None
+        for q in keys:
+            o = np.empty(tq.shape)
+            o[on_grid] = hist[q][near[on_grid]]
+            if dense is not None:
+                o[~on_grid] = dense[q]
+            out[q] = o
+        return out
+
+    def _dense(self, tq: np.ndarray) -> dict:
+        """fd-hermite's dense output (see :meth:`at`)."""
+        nd = self._nodes
+        tn = nd["t"]
+        last = tn.size - 1
+        j = np.clip(np.searchsorted(tn, tq, side="right") - 1, 0, max(last - 1, 0))
+        h = tn[j + 1] - tn[j]
+        hp = np.clip(tq - tn[j], 0.0, h)
+        p = self.params
+        # forcing data of the step and its coefficients in (tau/h)^k/k!
+        d = np.stack([nd["f"][j], h * nd["fpr"][j], nd["f"][j + 1], h * nd["fpl"][j + 1]],
+                     axis=1)
+        c = d @ HERMITE_BASIS
+        rho = hp / h
+        powers = rho[:, None] ** np.arange(4)[None, :]
+        f_t = np.sum(c * powers / np.array([1.0, 1.0, 2.0, 6.0]), axis=1)
+        u = nd["u"][j].copy()
+        v = nd["v"][j].copy()
+        inside = hp > 0
+        if np.any(inside):
+            pr = hermite_propagator(p, hp[inside])
+            y0 = np.stack([u[inside], v[inside]], axis=1)
+            y = (np.einsum("nij,nj->ni", pr["E"], y0)
+                 + np.einsum("nik,nk->ni", pr["phi"], (c * powers)[inside]))
+            u[inside] = y[:, 0]
+            v[inside] = y[:, 1]
+        a = 2.0 * p.mu * f_t - p.Omega2 * u - 2.0 * p.beta * v
+        return {"u": u, "v": v, "a": a, "P0": v - f_t, "g": 2.0 * v - f_t}
+
+    def evaluate(self, t) -> dict:
+        """Alias of :meth:`at` with the exact solution's name (``at(t)``)."""
+        return self.at(t)
+
+    def g_at(self, times) -> np.ndarray:
+        """The wave g at arbitrary times (V for t < 0), evaluated like :meth:`at`."""
+        tq = np.atleast_1d(np.asarray(times, dtype=float))
+        out = np.full(tq.shape, self.params.V)
+        pos = tq >= 0
+        if np.any(pos):
+            if np.any(tq > self.t[-1] + 1e-9 * self.dt):
+                raise ValueError(f"times must be <= {float(self.t[-1]):.10g}")
+            out[pos] = self._values(tq[pos])["g"]
+        return out
+
+    def P(self, x, t) -> np.ndarray:
+        """Pressure field P(x,t) = [g(t-x) - g(t-1+x)]/2 on 0 <= x <= 1 (broadcast).
+
+        Exactly the scheme's grid values when x and t are grid points.
+        """
+        x = np.asarray(x, dtype=float)
+        t = np.asarray(t, dtype=float)
+        if np.any(~np.isfinite(x)) or np.any(x < 0) or np.any(x > 1):
+            raise ValueError("x must lie in 0 <= x <= 1")
+        x, t = np.broadcast_arrays(x, t)
+        if np.any(t < -1e-9 * self.dt) or np.any(t > self.t[-1] + 1e-9 * self.dt):
+            raise ValueError(f"t must lie in 0 <= t <= {float(self.t[-1]):.10g}")
+        shape = x.shape
+        x, t = x.ravel(), t.ravel()
+        out = 0.5 * (self.g_at(t - x) - self.g_at(t - 1.0 + x))
+        return out.reshape(shape)
+

@@ -1,0 +1,161 @@
+"""The entry point :func:`solve_fd`: the three runners on the delay line for g."""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+from ..params import check_real
+from .hermite import design_time, run_hermite
+from .improved import run_improved
+from .inputs import cells_per_half, check_method, check_params, default_max_time
+from .paper import run_paper
+from .solution import FDSolution, hermite_root
+
+__all__ = ["solve_fd"]
+
+
+def _wrap_uniform(runner):
+    """Adapt a grid-only runner to the (histories, J, out_index, t_int) interface."""
+
+    def run(p, M, nmax, stop, t_design=None):
+        us, vs, as_, gl, _ = runner(p, M, nmax, stop)
+        n = len(us)
+        return us, vs, as_, gl, 2 * M, None, np.arange(n) / (2 * M), None
+
+    return run
+
+
+_RUNNERS = {
+    "fd-paper": _wrap_uniform(run_paper),
+    "fd-improved": _wrap_uniform(run_improved),
+    "fd-hermite": run_hermite,
+}
+
+
+def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_field=False,
+             max_time=None, field_every=1, refine=True) -> FDSolution:
+    """Solve the model by finite differences on 0 <= x <= 1/2 with dx = dt.
+
+    Parameters
+    ----------
+    params : Params or str
+        The dimensionless parameters (eq. (5)), or a preset name.
+    method : {"fd-paper", "fd-improved", "fd-hermite"}
+        ``fd-paper``: first-order container analog (41), (40), (42) throughout.
+        ``fd-improved``: one step of (41), then the improved analog (49), (46), (47).
+        ``fd-hermite``: our fourth-order exponential-Hermite step
+        (:func:`hermite_propagator`). All three share the exact transport
+        (35)-(39) of the fluid.
+    dt : float
+        Time step = grid spacing; ``0 < dt <= 1/2`` and ``1/(2 dt)`` a whole
+        number (relative tolerance 1e-9). The step used is exactly ``1/(2M)``.
+    t_end : float, optional
+        If given (``t_end > 0``), run to the first grid time >= t_end (within
+        1e-9 dt) even past the rebound; ``t_contact`` is still the first rebound
+        if it occurred. If None (default), stop at the first step with u <= 0.
+    store_field : bool
+        Also return the field P(x,t) on the grid 0 <= x <= 1 (rebuilt from the
+        history of g; x > 1/2 is the skew image P(1-x,t) = -P(x,t)). Memory is
+        (number of stored times) x (2M+1) floats.
+    max_time : float, optional
+        With ``t_end=None``, give up at this time if the contact has not ended
+        (``contact_ended=False``, ``stop_reason="max_time"``). Default
+        :func:`default_max_time`.
+    field_every : int
+        With ``store_field``, keep every ``field_every``-th time level (>= 1).
+    refine : bool
+        ``fd-hermite`` only (ignored otherwise): cut the grid steps just after each
+        arrival t = n into substeps that resolve the arrival ringing
+        (:func:`hermite_mesh`); results are still reported on the grid. False
+        gives the plain-grid method.
+
+    Returns
+    -------
+    FDSolution
+
+    Raises
+    ------
+    ValueError
+        For a bad parameter; the message names it and the allowed values.
+    """
+    params = check_params(params)
+    method = check_method(method)
+    M = cells_per_half(dt)
+    dt = 0.5 / M
+    twoM = 2 * M
+    if not isinstance(store_field, bool | np.bool_):
+        raise ValueError(f"store_field must be True or False, got {store_field!r}")
+    if isinstance(field_every, bool) or not isinstance(field_every, numbers.Integral) \
+            or field_every < 1:
+        raise ValueError(f"field_every must be an integer >= 1, got {field_every!r}")
+    if t_end is not None:
+        t_end = check_real("t_end", t_end, low=0.0, high=1e6, allowed="0 < t_end <= 1e6")
+        nmax = max(1, math.ceil(t_end * twoM - 1e-9))
+        stop = False
+    else:
+        if max_time is None:
+            max_time = default_max_time(params)
+        max_time = check_real("max_time", max_time, low=0.0, high=1e6,
+                              allowed="0 < max_time <= 1e6")
+        nmax = max(1, math.ceil(max_time * twoM - 1e-9))
+        stop = True
+    if nmax > 50_000_000:
+        raise ValueError(
+            f"t_end/max_time divided by dt must be at most 5e7 steps, got {nmax} steps"
+        )
+    if refine not in (True, False):
+        raise ValueError(f"refine must be True or False, got {refine!r}")
+    t_design = None
+    if method == "fd-hermite" and refine:
+        t_design = design_time(params, t_end, nmax / twoM)
+    us, vs, as_, gl, J, out_index, t_int, slopes = _RUNNERS[method](params, M, nmax, stop,
+                                                                     t_design)
+    u_i = np.array(us)
+    v_i = np.array(vs)
+    a_i = np.array(as_)
+    g_all = np.array(gl)  # g_all[m] = g at mesh node m - J (one unit earlier than node m)
+    n_int = u_i.size - 1
+    P0_i = v_i - g_all[: n_int + 1]
+    g_i = g_all[J:]
+    # rebound: first mesh node n >= 1 with u <= 0, then the Hermite root inside that step
+    below = np.nonzero(u_i[1:] <= 0.0)[0]
+    if below.size:
+        n = int(below[0]) + 1
+        h = float(t_int[n] - t_int[n - 1])
+        t_contact = float(t_int[n - 1] + hermite_root(u_i[n - 1], u_i[n], v_i[n - 1],
+                                                        v_i[n], h))
+        contact_ended = True
+    else:
+        t_contact = None
+        contact_ended = False
+    if out_index is None:
+        u, v, a, P0, g = u_i, v_i, a_i, P0_i, g_i
+    else:
+        u, v, a, P0, g = (q[out_index] for q in (u_i, v_i, a_i, P0_i, g_i))
+    N = u.size - 1
+    t = np.arange(N + 1) / twoM
+    if stop:
+        stop_reason = "rebound" if contact_ended else "max_time"
+    else:
+        stop_reason = "t_end"
+    nodes = None
+    if slopes is not None:  # fd-hermite: keep what its dense output needs
+        gpl, gpr = slopes
+        nodes = {"t": t_int, "u": u_i, "v": v_i, "f": g_all[: n_int + 1],
+                 "fpr": np.array(gpr[: n_int + 1]), "fpl": np.array(gpl[: n_int + 1])}
+    x = t_field = fld = None
+    if store_field:
+        gext = np.concatenate([np.full(twoM, params.V), g])  # gext[m] = g(t_{m - 2M})
+        rows = np.arange(0, N + 1, field_every)
+        i = np.arange(twoM + 1)
+        # P(x_i, t_n) = [g(t_n - x_i) - g(t_n - 1 + x_i)]/2
+        fld = 0.5 * (gext[rows[:, None] - i[None, :] + twoM] - gext[rows[:, None] + i[None, :]])
+        x = i / twoM
+        t_field = t[rows]
+    return FDSolution(t=t, u=u, v=v, a=a, P0=P0, g=g, method=method, dt=dt, params=params,
+                      t_contact=t_contact, contact_ended=contact_ended, stop_reason=stop_reason,
+                      x=x, t_field=t_field, field=fld, n_substeps=n_int, _nodes=nodes)
+
