@@ -1,0 +1,948 @@
+/*
+ * impactlab browser solver: a port of the library's finite-difference solvers
+ * `fd-hermite` and `fd-improved` (src/impactlab/fd), plus the rigid-body formulas of
+ * src/impactlab/rigid.py. Classic script (no ES modules): it defines
+ * globalThis.ImpactLab.solver and, under node, module.exports.
+ *
+ * The model (paper: Liu & von Rosenberg 1973, eqs (5)-(9)): on 0 <= x <= 1 the fluid
+ * obeys u_tt + xi_tt = xi_xx, the container u_tt + 2 zeta Omega u_t + Omega^2 u =
+ * -2 mu P(0,t), Omega^2 = K mu. With dx = dt the paper's characteristic scheme
+ * (35)-(39) transports the Riemann invariants exactly, so the grid reduces to a delay
+ * line for the wave g(t) = u_t + P(0,t) leaving the contrecoup wall:
+ *
+ *   P(x,t) = [g(t-x) - g(t-1+x)]/2,   g(t) = 2 u_t(t) - g(t-1),   g = V for t < 0,
+ *   u_tt + 2(zeta Omega + mu) u_t + Omega^2 u = 2 mu g(t-1).
+ *
+ * fd-improved: one step of the first-order analog (41)-(42), then the paper's improved
+ * analog (49), (46), (47). fd-hermite: exact integration over each (sub)step of the
+ * container ODE with the forcing g(t-1) replaced by its Hermite cubic (values and
+ * one-sided slopes at both ends), on the mesh that refines the steps after each arrival
+ * t = n (Python's hermite_mesh). Every formula, operation order included, follows the
+ * Python code so that the two agree to rounding (the only differences are the last
+ * bits of the small matrix products inside the 6x6 matrix exponential, which numpy
+ * does with BLAS, and of exp/sin/cos).
+ */
+(function (root) {
+  "use strict";
+
+  var ImpactLab = (root.ImpactLab = root.ImpactLab || {});
+
+  /** The library's default time limit of a solve that stops at the rebound. */
+  var DEFAULT_T_MAX = 6000;
+  var METHODS = ["fd-hermite", "fd-improved"];
+  var DT_RTOL = 1e-9;
+  // fd-hermite mesh design (Python: _RING_PHASE_PER_DT, _MAX_EXTRA_FACTOR)
+  var RING_PHASE_PER_DT = 100.0;
+  var MAX_EXTRA_FACTOR = 4;
+
+  // ------------------------------------------------------------------ input checks
+  function repr(value) {
+    if (typeof value === "string") return JSON.stringify(value);
+    if (typeof value === "number") return String(value);
+    if (value === undefined) return "undefined";
+    if (value === null) return "null";
+    try {
+      var s = JSON.stringify(value);
+      return s === undefined ? String(value) : s;
+    } catch (e) {
+      return String(value);
+    }
+  }
+
+  // Python's params.check_real: a finite real number, else an Error naming it.
+  function checkReal(name, value, low, lowOpen, high, allowed) {
+    if (typeof value !== "number" || !isFinite(value)) {
+      throw new Error(name + " must be a finite real number (" + allowed + "), got " +
+        repr(value));
+    }
+    if (low !== null && (lowOpen ? value <= low : value < low)) {
+      throw new Error(name + " must satisfy " + allowed + ", got " + repr(value));
+    }
+    if (high !== null && value > high) {
+      throw new Error(name + " must satisfy " + allowed + ", got " + repr(value));
+    }
+    return value;
+  }
+
+  /**
+   * Check the dimensionless parameters (paper eq. (5)) and return a plain copy
+   * {mu, K, zeta, V}. mu > 0, K > 0, zeta >= 0, V > 0 (V defaults to 1 when absent),
+   * all finite numbers. Throws an Error naming the parameter and its allowed range.
+   */
+  function checkParams(params) {
+    if (params === null || typeof params !== "object") {
+      throw new Error("params must be an object {mu, K, zeta, V}, got " + repr(params));
+    }
+    var known = { mu: 1, K: 1, zeta: 1, V: 1 };
+    for (var key in params) {
+      if (Object.prototype.hasOwnProperty.call(params, key) && !known[key]) {
+        throw new Error("unknown parameter " + repr(key) + "; use mu, K, zeta, V");
+      }
+    }
+    var V = params.V === undefined ? 1.0 : params.V;
+    return {
+      mu: checkReal("mu", params.mu, 0.0, true, null, "mu > 0"),
+      K: checkReal("K", params.K, 0.0, true, null, "K > 0"),
+      zeta: checkReal("zeta", params.zeta, 0.0, false, null, "zeta >= 0"),
+      V: checkReal("V", V, 0.0, true, null, "V > 0"),
+    };
+  }
+
+  // Derived groups exactly as impactlab.params.Params computes them.
+  function derived(p) {
+    var Omega = Math.sqrt(p.K * p.mu);
+    return {
+      mu: p.mu,
+      K: p.K,
+      zeta: p.zeta,
+      V: p.V,
+      Omega2: p.K * p.mu,
+      Omega: Omega,
+      omega: Omega / Math.sqrt(1.0 + p.mu),
+      alpha: p.zeta / Math.sqrt(1.0 + p.mu),
+      beta: p.zeta * Omega + p.mu,
+    };
+  }
+
+  // Python round() (half to even) for the rounding of 0.5/dt and np.rint.
+  function rintEven(x) {
+    var r = Math.round(x);
+    if (r - x === 0.5 && r % 2 !== 0) r -= 1;
+    return r;
+  }
+
+  /** M = 1/(2 dt), the cells on 0 <= x <= 1/2 (Python's cells_per_half). */
+  function cellsPerHalf(dt) {
+    var allowed = "0 < dt <= 1/2 with 1/(2 dt) a whole number, e.g. 0.05, 0.01, 0.001";
+    checkReal("dt", dt, 0.0, true, 0.5, allowed);
+    var mReal = 0.5 / dt;
+    var M = rintEven(mReal);
+    if (M < 1 || Math.abs(mReal - M) > DT_RTOL * mReal) {
+      throw new Error("dt must divide 1/2 into a whole number of cells (" + allowed +
+        "); got dt=" + repr(dt) + ", for which 1/(2 dt) = " + mReal.toPrecision(12));
+    }
+    if (M > 5000000) {
+      throw new Error("dt must be at least 1e-7 (" + allowed + "), got dt=" + repr(dt));
+    }
+    return M;
+  }
+
+  // ------------------------------------------------------------------ 6x6 exponential
+  // Python's fd _expm: scaling and squaring of the Taylor series, with one scaling
+  // 2^-s and one stopping rule for the whole stack of matrices (as numpy does it on
+  // the stack), so each matrix gets exactly the operations Python applies to it.
+  var N6 = 6,
+    S6 = 36;
+
+  function matmulStack(A, B, out, count) {
+    for (var q = 0; q < count; q++) {
+      var o = q * S6;
+      for (var i = 0; i < N6; i++) {
+        for (var j = 0; j < N6; j++) {
+          var acc = 0.0;
+          for (var k = 0; k < N6; k++) acc += A[o + i * N6 + k] * B[o + k * N6 + j];
+          out[o + i * N6 + j] = acc;
+        }
+      }
+    }
+  }
+
+  function expmStack(A, count) {
+    var nrm = 0.0,
+      q,
+      i,
+      j;
+    for (q = 0; q < count; q++) {
+      for (i = 0; i < N6; i++) {
+        var rs = 0.0;
+        for (j = 0; j < N6; j++) rs += Math.abs(A[q * S6 + i * N6 + j]);
+        if (rs > nrm) nrm = rs;
+      }
+    }
+    var s = nrm > 0.25 ? Math.max(0, Math.ceil(Math.log2(nrm / 0.25))) : 0;
+    var scale = Math.pow(2.0, s);
+    var n = count * S6;
+    var B = new Float64Array(n),
+      E = new Float64Array(n),
+      term = new Float64Array(n),
+      tmp = new Float64Array(n);
+    for (i = 0; i < n; i++) B[i] = A[i] / scale;
+    for (q = 0; q < count; q++) {
+      for (i = 0; i < N6; i++) {
+        E[q * S6 + i * N6 + i] = 1.0;
+        term[q * S6 + i * N6 + i] = 1.0;
+      }
+    }
+    for (var k = 1; k <= 30; k++) {
+      matmulStack(term, B, tmp, count);
+      var tmax = 0.0,
+        emax = 0.0;
+      for (i = 0; i < n; i++) {
+        var tv = tmp[i] / k;
+        term[i] = tv;
+        E[i] = E[i] + tv;
+        var at = Math.abs(tv),
+          ae = Math.abs(E[i]);
+        if (at > tmax) tmax = at;
+        if (ae > emax) emax = ae;
+      }
+      if (tmax < 1e-18 * emax) break;
+    }
+    for (var r = 0; r < s; r++) {
+      matmulStack(E, E, tmp, count);
+      var sw = E;
+      E = tmp;
+      tmp = sw;
+    }
+    return E;
+  }
+
+  // Cubic Hermite basis in s^k/k! (Python _HERMITE_BASIS), rows H00, H10, H01, H11.
+  var HB = [
+    [1.0, 0.0, -6.0, 12.0],
+    [0.0, 1.0, -4.0, 6.0],
+    [0.0, 0.0, 6.0, -12.0],
+    [0.0, 0.0, -2.0, 6.0],
+  ];
+
+  /**
+   * Coefficients of the fd-hermite step for each step length in hs (Python
+   * hermite_propagator, computed on the whole list at once as Python does):
+   * returns {E: Float64Array(4 n) (e00 e01 e10 e11), C: Float64Array(8 n) (cu0..cu3,
+   * cv0..cv3; columns multiply f_n, h f'_n, f_n+1, h f'_n+1), phi: Float64Array(8 n)}.
+   */
+  function hermitePropagator(d, hs) {
+    var count = hs.length;
+    var A = new Float64Array(count * S6);
+    for (var q = 0; q < count; q++) {
+      var h = hs[q];
+      if (!(h > 0) || !isFinite(h)) throw new Error("dt must be a positive number");
+      var o = q * S6;
+      A[o + 0 * N6 + 1] = h;
+      A[o + 1 * N6 + 0] = -d.Omega2 * h;
+      A[o + 1 * N6 + 1] = -2.0 * d.beta * h;
+      A[o + 1 * N6 + 2] = 2.0 * d.mu * h;
+      A[o + 2 * N6 + 3] = 1.0;
+      A[o + 3 * N6 + 4] = 1.0;
+      A[o + 4 * N6 + 5] = 1.0;
+    }
+    var X = expmStack(A, count);
+    var E = new Float64Array(4 * count),
+      C = new Float64Array(8 * count),
+      phi = new Float64Array(8 * count);
+    for (q = 0; q < count; q++) {
+      o = q * S6;
+      E[4 * q] = X[o];
+      E[4 * q + 1] = X[o + 1];
+      E[4 * q + 2] = X[o + N6];
+      E[4 * q + 3] = X[o + N6 + 1];
+      for (var i = 0; i < 2; i++) {
+        for (var k = 0; k < 4; k++) phi[8 * q + 4 * i + k] = X[o + i * N6 + 2 + k];
+        for (var r = 0; r < 4; r++) {
+          var acc = 0.0;
+          for (k = 0; k < 4; k++) acc += phi[8 * q + 4 * i + k] * HB[r][k];
+          C[8 * q + 4 * i + r] = acc;
+        }
+      }
+    }
+    return { E: E, C: C, phi: phi };
+  }
+
+  // ------------------------------------------------------------------ fd-hermite mesh
+  // Python design_time: the time up to which the arrival refinement is designed.
+  function designTime(d, maxTime) {
+    var om = d.omega,
+      al = d.alpha;
+    var T = al < 1.0 ? (1.2 * Math.PI) / (om * Math.sqrt(1.0 - al * al)) + 2.0 : 200.0;
+    T = Math.min(T, maxTime);
+    return Math.min(T, 500.0);
+  }
+
+  /**
+   * The local mesh of fd-hermite on one unit interval (Python hermite_mesh):
+   * {tau: Float64Array (tau[0] = 0, tau[J] = 1), gridIndex: Int32Array(2M + 1)}.
+   */
+  function hermiteMesh(d, M, tDesign, phase) {
+    var twoM = 2 * M;
+    var dt = 1.0 / twoM;
+    var j, i;
+    if (tDesign === null) {
+      var tauU = new Float64Array(twoM + 1),
+        idxU = new Int32Array(twoM + 1);
+      for (j = 0; j <= twoM; j++) {
+        tauU[j] = j / twoM;
+        idxU[j] = j;
+      }
+      return { tau: tauU, gridIndex: idxU };
+    }
+    var x = Math.max(4.0 * d.mu * tDesign, 1e-300);
+    if (phase === undefined) phase = RING_PHASE_PER_DT * dt;
+    var counts = new Array(twoM);
+    counts[0] = Math.max(1, Math.ceil((2.0 * Math.sqrt(x * dt)) / phase - 1e-9));
+    var total = counts[0];
+    for (j = 1; j < twoM; j++) {
+      var h = phase * Math.sqrt((j * dt) / x);
+      counts[j] = Math.max(1, Math.ceil(dt / h - 1e-9));
+      total += counts[j];
+    }
+    var extra = total - twoM;
+    var cap = MAX_EXTRA_FACTOR * twoM;
+    if (extra > cap) return hermiteMesh(d, M, tDesign, phase * (extra / cap));
+    var tau = new Float64Array(total + 1),
+      index = new Int32Array(twoM + 1);
+    var len = 1;
+    tau[0] = 0.0;
+    index[0] = 0;
+    for (j = 0; j < twoM; j++) {
+      var m = counts[j];
+      for (i = 1; i < m; i++) {
+        if (j === 0) {
+          var r = i / m;
+          tau[len++] = dt * (r * r);
+        } else {
+          tau[len++] = (j + i / m) * dt;
+        }
+      }
+      tau[len++] = (j + 1) / twoM;
+      index[j + 1] = len - 1;
+    }
+    return { tau: tau, gridIndex: index };
+  }
+
+  // Per-substep coefficient table (Python _hermite_coefficients): the propagator is
+  // computed once per distinct step length (sorted, as np.unique gives them).
+  function hermiteCoefficients(d, tau) {
+    var J = tau.length - 1;
+    var hs = new Float64Array(J);
+    for (var j = 0; j < J; j++) hs[j] = tau[j + 1] - tau[j];
+    var sorted = Array.prototype.slice.call(hs).sort(function (a, b) {
+      return a - b;
+    });
+    var uniq = [];
+    for (j = 0; j < J; j++) if (j === 0 || sorted[j] !== sorted[j - 1]) uniq.push(sorted[j]);
+    var pr = hermitePropagator(d, uniq);
+    var which = new Map();
+    for (j = 0; j < uniq.length; j++) which.set(uniq[j], j);
+    // rows of 12: e00 e01 e10 e11 cu0 cu1 cu2 cu3 cv0 cv1 cv2 cv3, h folded into 1 and 3
+    var table = new Float64Array(12 * uniq.length);
+    for (var q = 0; q < uniq.length; q++) {
+      var h = uniq[q];
+      for (var e = 0; e < 4; e++) table[12 * q + e] = pr.E[4 * q + e];
+      for (var i = 0; i < 2; i++) {
+        for (var r = 0; r < 4; r++) {
+          var c = pr.C[8 * q + 4 * i + r];
+          table[12 * q + 4 + 4 * i + r] = r === 1 || r === 3 ? c * h : c;
+        }
+      }
+    }
+    var rowOf = new Int32Array(J);
+    for (j = 0; j < J; j++) rowOf[j] = which.get(hs[j]);
+    return { table: table, rowOf: rowOf };
+  }
+
+  // ------------------------------------------------------------------ growable storage
+  // Histories at the mesh nodes. gl, gpl, gpr carry an offset of J (one time unit):
+  // gl[m] = g at node m - J, i.e. the forcing f = g(t - 1) at node m.
+  function Store(J, capNodes, withSlopes) {
+    this.J = J;
+    this.cap = capNodes; // mesh nodes storable in u, v, a
+    this.withSlopes = withSlopes;
+    this.u = new Float64Array(capNodes);
+    this.v = new Float64Array(capNodes);
+    this.a = new Float64Array(capNodes);
+    this.gl = new Float64Array(capNodes + J);
+    if (withSlopes) {
+      this.gpl = new Float64Array(capNodes + J);
+      this.gpr = new Float64Array(capNodes + J);
+    }
+  }
+  function grow(arr, n) {
+    var b = new Float64Array(n);
+    b.set(arr);
+    return b;
+  }
+  // make room for mesh nodes 0..n (inclusive)
+  Store.prototype.ensure = function (n) {
+    if (n < this.cap) return;
+    var cap = this.cap;
+    while (cap <= n) cap *= 2;
+    this.u = grow(this.u, cap);
+    this.v = grow(this.v, cap);
+    this.a = grow(this.a, cap);
+    this.gl = grow(this.gl, cap + this.J);
+    if (this.withSlopes) {
+      this.gpl = grow(this.gpl, cap + this.J);
+      this.gpr = grow(this.gpr, cap + this.J);
+    }
+    this.cap = cap;
+  };
+
+  function initialCapacity(d, tMax, nodesPerUnit) {
+    var est;
+    if (d.alpha < 1.0) {
+      est = Math.min(tMax, 2.0 * (Math.PI / (d.omega * Math.sqrt(1.0 - d.alpha * d.alpha))) + 10.0);
+    } else {
+      est = Math.min(tMax, 400.0);
+    }
+    return Math.max(64, Math.ceil(est * nodesPerUnit) + 16);
+  }
+
+  // ------------------------------------------------------------------ the runners
+  // fd-improved (Python run_improved). Returns the number of steps taken.
+  function runImproved(d, M, nmax, st) {
+    var dt = 0.5 / M;
+    var om2 = d.Omega2,
+      zom = d.zeta * d.Omega,
+      mu = d.mu,
+      V = d.V;
+    var beta = zom + mu;
+    var twoM = 2 * M;
+    var gl = st.gl;
+    for (var i = 0; i <= twoM; i++) gl[i] = V;
+    st.u[0] = 0.0;
+    st.v[0] = V;
+    st.a[0] = -2.0 * zom * V;
+    // one starting step with (41)-(42)
+    var D1 = om2 * dt + 2.0 * zom + 1.0 / dt + 2.0 * mu;
+    var G = gl[1];
+    var v1 = (-om2 * 0.0 + (1.0 / dt + 2.0 * mu) * V + 2.0 * mu * (G - V)) / D1;
+    var u1 = 0.0 + dt * v1;
+    var a1 = (v1 - V) / dt;
+    gl[twoM + 1] = 2.0 * v1 - G;
+    st.u[1] = u1;
+    st.v[1] = v1;
+    st.a[1] = a1;
+    if (nmax === 1 || u1 <= 0.0) return 1;
+    // then (49), (46), (47)
+    var D2 = (om2 * dt * dt) / 6.0 + beta * dt + 1.0;
+    var c_u = -om2 / D2;
+    var c_v = -(om2 * dt + 2.0 * zom + 2.0 * mu) / D2;
+    var c_a = -((om2 * dt * dt) / 3.0 + beta * dt) / D2;
+    var c_g = (2.0 * mu) / D2;
+    var h2 = 0.5 * dt,
+      h23 = (dt * dt) / 3.0,
+      h26 = (dt * dt) / 6.0;
+    var u = u1,
+      v = v1,
+      a = a1;
+    var n = 1;
+    while (n < nmax) {
+      var chunkEnd = Math.min(nmax, n + 65536);
+      st.ensure(chunkEnd);
+      var us = st.u,
+        vs = st.v,
+        as = st.a;
+      gl = st.gl;
+      for (; n < chunkEnd; n++) {
+        G = gl[n + 1];
+        a1 = c_u * u + c_v * v + c_a * a + c_g * G; // (49)
+        v1 = v + (a + a1) * h2; // (46)
+        u1 = u + v * dt + a * h23 + a1 * h26; // (47)
+        gl[twoM + 1 + n] = 2.0 * v1 - G;
+        us[n + 1] = u1;
+        vs[n + 1] = v1;
+        as[n + 1] = a1;
+        u = u1;
+        v = v1;
+        a = a1;
+        if (u1 <= 0.0) return n + 1;
+      }
+    }
+    return nmax;
+  }
+
+  // fd-hermite (Python run_hermite). Returns {nEnd, J, mesh}.
+  function runHermite(d, M, nmax, st, mesh, coefs) {
+    var om2 = d.Omega2,
+      zom = d.zeta * d.Omega,
+      mu = d.mu,
+      V = d.V;
+    var b2 = 2.0 * (zom + mu);
+    var tm = 2.0 * mu;
+    var twoM = 2 * M;
+    var J = mesh.tau.length - 1;
+    var gridIndex = mesh.gridIndex;
+    var table = coefs.table,
+      rowOf = coefs.rowOf;
+    var i;
+    for (i = 0; i <= J; i++) {
+      st.gl[i] = V;
+      st.gpl[i] = 0.0;
+      st.gpr[i] = 0.0;
+    }
+    var a0 = -2.0 * zom * V;
+    st.gpr[J] = 2.0 * a0;
+    st.u[0] = 0.0;
+    st.v[0] = V;
+    st.a[0] = a0;
+    // runs of consecutive substeps with the same coefficients
+    var runEnd = new Int32Array(J);
+    runEnd[J - 1] = J;
+    for (var jj = J - 2; jj >= 0; jj--) {
+      runEnd[jj] = rowOf[jj] === rowOf[jj + 1] ? runEnd[jj + 1] : jj + 1;
+    }
+
+    function advance(n0, n1, check) {
+      var n = n0;
+      var u = st.u[n0],
+        v = st.v[n0];
+      while (n < n1) {
+        var j = n % J;
+        var m = Math.min(n1, n + runEnd[j] - j);
+        st.ensure(m);
+        var us = st.u,
+          vs = st.v,
+          as = st.a,
+          gl = st.gl,
+          gpl = st.gpl,
+          gpr = st.gpr;
+        var o = 12 * rowOf[j];
+        var e00 = table[o],
+          e01 = table[o + 1],
+          e10 = table[o + 2],
+          e11 = table[o + 3],
+          cu0 = table[o + 4],
+          cu1 = table[o + 5],
+          cu2 = table[o + 6],
+          cu3 = table[o + 7],
+          cv0 = table[o + 8],
+          cv1 = table[o + 9],
+          cv2 = table[o + 10],
+          cv3 = table[o + 11];
+        for (var k = n; k < m; k++) {
+          var f0 = gl[k],
+            f1 = gl[k + 1],
+            fp0 = gpr[k],
+            fp1 = gpl[k + 1];
+          var u1 = e00 * u + e01 * v + cu0 * f0 + cu1 * fp0 + cu2 * f1 + cu3 * fp1;
+          var v1 = e10 * u + e11 * v + cv0 * f0 + cv1 * fp0 + cv2 * f1 + cv3 * fp1;
+          var a1 = tm * f1 - om2 * u1 - b2 * v1;
+          gl[k + 1 + J] = 2.0 * v1 - f1;
+          var a2 = a1 + a1;
+          gpl[k + 1 + J] = a2 - fp1;
+          gpr[k + 1 + J] = a2 - gpr[k + 1];
+          us[k + 1] = u1;
+          vs[k + 1] = v1;
+          as[k + 1] = a1;
+          u = u1;
+          v = v1;
+          if (u1 <= 0.0 && check) return k + 1;
+        }
+        n = m;
+      }
+      return n1;
+    }
+
+    var nLast = Math.floor(nmax / twoM) * J + gridIndex[nmax % twoM];
+    var nEnd = advance(0, nLast, true);
+    if (nEnd < nLast) {
+      // rebound inside: go on to the next grid point
+      var k = Math.floor(nEnd / J),
+        j = nEnd % J;
+      var g = searchLeftInt(gridIndex, j);
+      nEnd = advance(nEnd, k * J + gridIndex[g], false);
+    }
+    return nEnd;
+  }
+
+  // first index i with a[i] >= x (numpy searchsorted side="left") in a sorted array
+  function searchLeftInt(a, x) {
+    var lo = 0,
+      hi = a.length;
+    while (lo < hi) {
+      var mid = (lo + hi) >>> 1;
+      if (a[mid] < x) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
+  // number of a[i] <= x (numpy searchsorted side="right")
+  function searchRight(a, x, n) {
+    var lo = 0,
+      hi = n;
+    while (lo < hi) {
+      var mid = (lo + hi) >>> 1;
+      if (a[mid] <= x) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
+
+  // Root in [0, h] of the cubic Hermite interpolant of u (Python hermite_root).
+  function hermiteRoot(u0, u1, v0, v1, h) {
+    function U(x) {
+      var s = x / h;
+      var oms = 1 - s;
+      var h00 = (1 + 2 * s) * (oms * oms);
+      var h10 = s * (oms * oms);
+      var h01 = s * s * (3 - 2 * s);
+      var h11 = s * s * (s - 1);
+      return h00 * u0 + h10 * h * v0 + h01 * u1 + h11 * h * v1;
+    }
+    var lo = 0.0,
+      hi = h;
+    if (U(hi) > 0.0) return (h * u0) / (u0 - u1);
+    for (var it = 0; it < 200; it++) {
+      var mid = 0.5 * (lo + hi);
+      if (U(mid) > 0.0) lo = mid;
+      else hi = mid;
+      if (hi - lo <= 1e-15 * h) break;
+    }
+    return 0.5 * (lo + hi);
+  }
+
+  // ------------------------------------------------------------------ extremes
+  // Python FDSolution._extremum: parabola through j-1, j, j+1, except at the ends of
+  // the range, at integer times (kinks) and for collinear points.
+  function extremum(t, y, j, nValid, twoM, dt) {
+    var tj = t[j],
+      yj = y[j];
+    if (j === 0 || j >= nValid - 1 || j % twoM === 0) return { t: tj, value: yj, index: j };
+    var ym = y[j - 1],
+      yp = y[j + 1];
+    var den = ym - 2.0 * yj + yp;
+    if (den === 0.0) return { t: tj, value: yj, index: j };
+    var delta = (0.5 * (ym - yp)) / den;
+    var dd = ym - yp;
+    var value = yj - (0.125 * (dd * dd)) / den;
+    return { t: tj + delta * dt, value: value, index: j };
+  }
+
+  // ------------------------------------------------------------------ solve
+  /**
+   * Solve the model by finite differences (Python solve_fd with the default stop at
+   * the rebound, max_time = tMax).
+   *
+   * @param params {mu, K, zeta, V}
+   * @param options {method: "fd-hermite" (default) | "fd-improved", dt: 0.01,
+   *                 tMax: DEFAULT_T_MAX}
+   * @returns {t, u, v, a, P0, g, contactEnded, contactDuration, tStop, p0Min, p0Max,
+   *           accelPeak, nSteps, method, dt, params, stopReason, nSubsteps}
+   */
+  function solve(params, options) {
+    var p = checkParams(params);
+    var opts = options === undefined || options === null ? {} : options;
+    if (typeof opts !== "object") throw new Error("options must be an object, got " + repr(opts));
+    var knownOpts = { method: 1, dt: 1, tMax: 1 };
+    for (var key in opts) {
+      if (Object.prototype.hasOwnProperty.call(opts, key) && !knownOpts[key]) {
+        throw new Error("unknown option " + repr(key) + "; use method, dt, tMax");
+      }
+    }
+    var method = opts.method === undefined ? "fd-hermite" : opts.method;
+    if (METHODS.indexOf(method) < 0) {
+      throw new Error("method must be one of " + METHODS.join(", ") + "; got " + repr(method));
+    }
+    var dtIn = opts.dt === undefined ? 0.01 : opts.dt;
+    var M = cellsPerHalf(dtIn);
+    var dt = 0.5 / M;
+    var twoM = 2 * M;
+    var tMax = opts.tMax === undefined ? DEFAULT_T_MAX : opts.tMax;
+    checkReal("tMax", tMax, 0.0, true, 1e6, "0 < tMax <= 1e6");
+    var nmax = Math.max(1, Math.ceil(tMax * twoM - 1e-9));
+    if (nmax > 50000000) {
+      throw new Error("tMax divided by dt must be at most 5e7 steps, got " + nmax + " steps");
+    }
+    var d = derived(p);
+
+    var J, st, nEnd, mesh = null;
+    if (method === "fd-hermite") {
+      mesh = hermiteMesh(d, M, designTime(d, nmax / twoM));
+      J = mesh.tau.length - 1;
+      var coefs = hermiteCoefficients(d, mesh.tau);
+      st = new Store(J, initialCapacity(d, tMax, J), true);
+      nEnd = runHermite(d, M, nmax, st, mesh, coefs);
+    } else {
+      J = twoM;
+      st = new Store(J, initialCapacity(d, tMax, J), false);
+      nEnd = runImproved(d, M, nmax, st);
+    }
+    var nInt = nEnd; // last mesh node
+    var tau = mesh ? mesh.tau : null;
+    function tMesh(n) {
+      return tau ? Math.floor(n / J) + tau[n % J] : n / twoM;
+    }
+    var uI = st.u,
+      vI = st.v,
+      aI = st.a,
+      gl = st.gl;
+    // rebound: first mesh node n >= 1 with u <= 0, then the Hermite root in that step
+    var contactEnded = false,
+      tContact = null;
+    for (var n = 1; n <= nInt; n++) {
+      if (uI[n] <= 0.0) {
+        var t0 = tMesh(n - 1);
+        var h = tMesh(n) - t0;
+        tContact = t0 + hermiteRoot(uI[n - 1], uI[n], vI[n - 1], vI[n], h);
+        contactEnded = true;
+        break;
+      }
+    }
+    // grid outputs
+    var N;
+    if (mesh) {
+      N = Math.floor(nInt / J) * twoM + searchLeftInt(mesh.gridIndex, nInt % J);
+    } else {
+      N = nInt;
+    }
+    var t = new Float64Array(N + 1),
+      u = new Float64Array(N + 1),
+      v = new Float64Array(N + 1),
+      a = new Float64Array(N + 1),
+      P0 = new Float64Array(N + 1),
+      g = new Float64Array(N + 1);
+    for (var m = 0; m <= N; m++) {
+      var idx = mesh ? Math.floor(m / twoM) * J + mesh.gridIndex[m % twoM] : m;
+      t[m] = m / twoM;
+      u[m] = uI[idx];
+      v[m] = vI[idx];
+      a[m] = aI[idx];
+      P0[m] = vI[idx] - gl[idx];
+      g[m] = gl[idx + J];
+    }
+    // extremes over the contact (Python _contact_slice)
+    var nValid = N + 1;
+    if (contactEnded) {
+      nValid = Math.max(1, searchRight(t, tContact * (1 + 1e-15) + 1e-9 * dt, N + 1));
+    }
+    var jMin = 0,
+      jMax = 0,
+      jAcc = 0;
+    for (m = 1; m < nValid; m++) {
+      if (P0[m] < P0[jMin]) jMin = m;
+      if (P0[m] > P0[jMax]) jMax = m;
+      if (Math.abs(a[m]) > Math.abs(a[jAcc])) jAcc = m;
+    }
+    var p0Min = extremum(t, P0, jMin, nValid, twoM, dt);
+    var p0Max = extremum(t, P0, jMax, nValid, twoM, dt);
+    var accelPeak = extremum(t, a, jAcc, nValid, twoM, dt);
+    var result = {
+      t: t,
+      u: u,
+      v: v,
+      a: a,
+      P0: P0,
+      g: g,
+      contactEnded: contactEnded,
+      contactDuration: contactEnded ? tContact : null,
+      tStop: contactEnded ? tContact : t[N],
+      p0Min: { t: p0Min.t, value: p0Min.value },
+      p0Max: { t: p0Max.t, value: p0Max.value },
+      accelPeak: { t: accelPeak.t, value: accelPeak.value },
+      nSteps: N,
+      method: method,
+      dt: dt,
+      params: p,
+      stopReason: contactEnded ? "rebound" : "max_time",
+      nSubsteps: nInt,
+    };
+    // what fieldAt needs (not enumerable: keeps logs and JSON small)
+    var nodes = null;
+    if (mesh) {
+      var tn = new Float64Array(nInt + 1);
+      for (n = 0; n <= nInt; n++) tn[n] = tMesh(n);
+      nodes = {
+        t: tn,
+        u: uI.subarray(0, nInt + 1),
+        v: vI.subarray(0, nInt + 1),
+        f: gl.subarray(0, nInt + 1),
+        fpr: st.gpr.subarray(0, nInt + 1),
+        fpl: st.gpl.subarray(0, nInt + 1),
+      };
+    }
+    Object.defineProperty(result, "_private", {
+      value: { derived: d, twoM: twoM, nodes: nodes },
+      enumerable: false,
+    });
+    return result;
+  }
+
+  // ------------------------------------------------------------------ values off grid
+  // fd-improved: Python _interp_grid for one history y at one time (already in range).
+  function interpGrid(y, tq, twoM, N) {
+    var pos = tq * twoM;
+    var near = Math.min(Math.max(rintEven(pos), 0), N);
+    if (Math.abs(pos - near) <= 1e-9) return y[near];
+    var pp = Math.min(Math.max(pos, 0.0), N);
+    var j = Math.min(Math.max(Math.floor(pp), 0), N - 1);
+    var lo = Math.floor(j / twoM) * twoM;
+    var hi = Math.min(lo + twoM, N);
+    var npts = Math.min(4, hi - lo + 1);
+    var start = Math.min(Math.max(j - 1, lo), hi - npts + 1);
+    var out = 0.0;
+    for (var m = 0; m < 4; m++) {
+      var w = 1.0;
+      if (m < npts) {
+        for (var r = 0; r < 4; r++) {
+          if (r !== m && r < npts) w *= (pp - (start + r)) / (m - r);
+        }
+      } else {
+        w = 0.0;
+      }
+      out += w * y[Math.min(start + m, N)];
+    }
+    return out;
+  }
+
+  // fd-hermite dense output of g at one time (Python FDSolution._dense), off the grid.
+  function denseG(res, tq) {
+    var pv = res._private;
+    var nd = pv.nodes,
+      d = pv.derived;
+    var tn = nd.t;
+    var last = tn.length - 1;
+    var j = searchRight(tn, tq, tn.length) - 1;
+    j = Math.min(Math.max(j, 0), Math.max(last - 1, 0));
+    var h = tn[j + 1] - tn[j];
+    var hp = Math.min(Math.max(tq - tn[j], 0.0), h);
+    var dv = [nd.f[j], h * nd.fpr[j], nd.f[j + 1], h * nd.fpl[j + 1]];
+    var c = [0, 0, 0, 0];
+    for (var k = 0; k < 4; k++) {
+      var acc = 0.0;
+      for (var r = 0; r < 4; r++) acc += dv[r] * HB[r][k];
+      c[k] = acc;
+    }
+    var rho = hp / h;
+    var powers = [1.0, rho, Math.pow(rho, 2), Math.pow(rho, 3)];
+    var fac = [1.0, 1.0, 2.0, 6.0];
+    var ft = 0.0;
+    for (k = 0; k < 4; k++) ft += (c[k] * powers[k]) / fac[k];
+    var v = nd.v[j];
+    if (hp > 0) {
+      var pr = hermitePropagator(d, [hp]);
+      var u0 = nd.u[j],
+        v0 = nd.v[j];
+      var cp = [c[0] * powers[0], c[1] * powers[1], c[2] * powers[2], c[3] * powers[3]];
+      v = pr.E[2] * u0 + pr.E[3] * v0;
+      for (k = 0; k < 4; k++) v += pr.phi[4 + k] * cp[k];
+    }
+    return 2.0 * v - ft;
+  }
+
+  // g at one time t (Python FDSolution.g_at): V for t < 0.
+  function gAt(res, tq) {
+    if (!(tq >= 0)) return res.params.V;
+    var pv = res._private;
+    var N = res.nSteps;
+    if (tq > res.t[N] + 1e-9 * res.dt) {
+      throw new Error("times must be <= " + res.t[N].toPrecision(10));
+    }
+    if (!pv.nodes) return interpGrid(res.g, tq, pv.twoM, N);
+    var pos = tq * pv.twoM;
+    var near = Math.min(Math.max(rintEven(pos), 0), N);
+    if (Math.abs(pos - near) <= 1e-9) return res.g[near];
+    return denseG(res, tq);
+  }
+
+  /**
+   * Pressure field P(x,t) = [g(t-x) - g(t-1+x)]/2 on 0 <= x <= 1 (Python
+   * FDSolution.P), with g = V for t < 0 and g between steps as Python evaluates it
+   * (fd-hermite: its dense output; fd-improved: the cubic through the four nearest
+   * steps in the same unit interval). x may be a number or an array (then a
+   * Float64Array is returned); t a number in 0 <= t <= last step time.
+   */
+  function fieldAt(result, x, t) {
+    if (!result || !result._private) throw new Error("fieldAt needs a result of solve()");
+    var tEnd = result.t[result.nSteps];
+    if (typeof t !== "number" || !isFinite(t) || t < -1e-9 * result.dt ||
+        t > tEnd + 1e-9 * result.dt) {
+      throw new Error("t must lie in 0 <= t <= " + tEnd.toPrecision(10) + ", got " + repr(t));
+    }
+    function one(xx) {
+      if (typeof xx !== "number" || !isFinite(xx) || xx < 0 || xx > 1) {
+        throw new Error("x must lie in 0 <= x <= 1, got " + repr(xx));
+      }
+      return 0.5 * (gAt(result, t - xx) - gAt(result, t - 1.0 + xx));
+    }
+    if (typeof x === "number") return one(x);
+    if (x && typeof x.length === "number") {
+      var out = new Float64Array(x.length);
+      for (var i = 0; i < x.length; i++) out[i] = one(x[i]);
+      return out;
+    }
+    throw new Error("x must be a number or an array of numbers in 0 <= x <= 1, got " + repr(x));
+  }
+
+  // ------------------------------------------------------------------ rigid body
+  // Normalised kernel (omega = V = 1) of src/impactlab/rigid.py, order 0, 1 or 2.
+  function rigidKernel(alpha, tau, order) {
+    if (alpha < 1.0) {
+      var beta = Math.sqrt((1.0 - alpha) * (1.0 + alpha));
+      var decay = Math.exp(-alpha * tau);
+      var s = Math.sin(beta * tau) / beta;
+      if (order === 0) return decay * s;
+      var c = Math.cos(beta * tau);
+      if (order === 1) return decay * (c - alpha * s);
+      return decay * ((2.0 * alpha * alpha - 1.0) * s - 2.0 * alpha * c);
+    }
+    var g = Math.sqrt((alpha - 1.0) * (alpha + 1.0));
+    var r1 = -1.0 / (alpha + g);
+    var e1 = Math.exp(r1 * tau);
+    var F = g === 0.0 ? tau : -Math.expm1(-2.0 * g * tau) / (2.0 * g);
+    if (order === 0) return e1 * F;
+    var e2 = Math.exp(-2.0 * g * tau);
+    if (order === 1) return e1 * (e2 + r1 * F);
+    return e1 * (r1 * r1 * F - 2.0 * alpha * e2);
+  }
+
+  function checkTime(t) {
+    if (typeof t !== "number" || !isFinite(t) || t < 0) {
+      throw new Error("t must be a finite number >= 0 (time since first contact), got " + repr(t));
+    }
+    return t;
+  }
+
+  /**
+   * Rigid-body acceleration y_tt(t), eqs. (13)-(14) and their continuation for
+   * alpha >= 1 (src/impactlab/rigid.py): y_tt + 2 alpha omega y_t + omega^2 y = 0,
+   * y(0) = 0, y_t(0) = V, omega^2 = K mu/(1 + mu), alpha = zeta/sqrt(1 + mu).
+   * t: a number (returns a number) or an array of numbers (returns a Float64Array).
+   */
+  function rigidAcceleration(params, t) {
+    var d = derived(checkParams(params));
+    if (typeof t === "number") {
+      return d.omega * d.V * rigidKernel(d.alpha, d.omega * checkTime(t), 2);
+    }
+    if (t && typeof t.length === "number") {
+      var out = new Float64Array(t.length);
+      for (var i = 0; i < t.length; i++) {
+        out[i] = d.omega * d.V * rigidKernel(d.alpha, d.omega * checkTime(t[i]), 2);
+      }
+      return out;
+    }
+    throw new Error("t must be a number or an array of numbers >= 0, got " + repr(t));
+  }
+
+  /** Rigid-body contact duration pi/(omega sqrt(1 - alpha^2)), eq. (15); null if alpha >= 1. */
+  function rigidContact(params) {
+    var d = derived(checkParams(params));
+    if (d.alpha >= 1.0) return null;
+    return Math.PI / (d.omega * Math.sqrt((1.0 - d.alpha) * (1.0 + d.alpha)));
+  }
+
+  var solver = {
+    DEFAULT_T_MAX: DEFAULT_T_MAX,
+    METHODS: METHODS.slice(),
+    checkParams: checkParams,
+    solve: solve,
+    fieldAt: fieldAt,
+    rigidAcceleration: rigidAcceleration,
+    rigidContact: rigidContact,
+    // internals, exported for the tests
+    _internal: {
+      cellsPerHalf: cellsPerHalf,
+      hermitePropagator: function (params, hs) {
+        return hermitePropagator(derived(checkParams(params)), hs);
+      },
+      hermiteMesh: function (params, M, tDesign) {
+        return hermiteMesh(derived(checkParams(params)), M, tDesign);
+      },
+      designTime: function (params, maxTime) {
+        return designTime(derived(checkParams(params)), maxTime);
+      },
+      hermiteRoot: hermiteRoot,
+    },
+  };
+  ImpactLab.solver = solver;
+  if (typeof module !== "undefined" && module.exports) module.exports = solver;
+})(typeof globalThis !== "undefined" ? globalThis : this);
