@@ -29,6 +29,18 @@ and, for the rigid-body limit, eq. (12)::
 
 The equations are linear in ``V``, so with the default ``V = 1`` every output
 reads directly as ``P/V`` and ``A/V``.
+
+The time limit
+--------------
+:data:`DEFAULT_T_MAX` = 6000 time units (l/c) is the one default time limit of
+every solver (the exact method, every finite-difference method, the command
+line), for every parameter set. The rule: every contact of the slider box
+(0.05 <= mu <= 10, 1e-4 <= K <= 1, 0 <= zeta <= 2) that ends by t = 5000 is
+reported with its rebound (6000 leaves a 20 % margin over 5000, so a rebound
+found a little late by a coarse method is still inside); a contact that lasts
+longer is reported as "did not end by t = 6000". The heaviest-damped corner of
+the box (mu = 0.05, K = 1e-4, zeta = 2) rebounds at t = 32,760 and is the one
+reported that way. Give ``t_max`` (``--t-max``) to change it.
 """
 
 from __future__ import annotations
@@ -37,7 +49,16 @@ import math
 import numbers
 from dataclasses import dataclass
 
-__all__ = ["Params", "Scales", "check_real"]
+__all__ = ["Params", "Scales", "check_real", "DEFAULT_T_MAX", "SUPPORTED"]
+
+#: The default time limit (time units l/c) of every solver; see the module docstring.
+DEFAULT_T_MAX = 6000.0
+
+#: Supported ranges of the parameters, (low, high), closed.
+#: Outside them the products and squares the solvers form (Omega**2 = K mu,
+#: (zeta Omega + mu)**2, V / Omega, ...) could overflow or fall into subnormal
+#: numbers, where float64 loses digits (a subnormal V = 1e-320 gives P/V 0.2 % off).
+SUPPORTED = {"mu": (1e-30, 1e30), "K": (1e-30, 1e30), "zeta": (0.0, 1e30), "V": (1e-100, 1e100)}
 
 
 def check_real(name: str, value, *, low=None, low_open=True, high=None, allowed: str):
@@ -48,7 +69,11 @@ def check_real(name: str, value, *, low=None, low_open=True, high=None, allowed:
     """
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise ValueError(f"{name} must be a finite real number ({allowed}), got {value!r}")
-    x = float(value)
+    try:
+        x = float(value)
+    except (OverflowError, ValueError):  # e.g. an int or Fraction beyond float range
+        raise ValueError(f"{name} must satisfy {allowed}, got a number too large for a "
+                         f"float") from None
     if not math.isfinite(x):
         raise ValueError(f"{name} must be a finite real number ({allowed}), got {value!r}")
     if low is not None and (x <= low if low_open else x < low):
@@ -65,13 +90,24 @@ class Params:
     Parameters
     ----------
     mu : float
-        Mass ratio m_f/m of fluid to container, ``mu > 0``.
+        Mass ratio m_f/m of fluid to container, ``1e-30 <= mu <= 1e30``.
     K : float
-        Stiffness ratio k/k_f of the contact spring to the fluid, ``K > 0``.
+        Stiffness ratio k/k_f of the contact spring to the fluid,
+        ``1e-30 <= K <= 1e30``.
     zeta : float
-        Damping ratio d/(2 m w_n) of the contact dashpot, ``zeta >= 0``.
+        Damping ratio d/(2 m w_n) of the contact dashpot, ``0 <= zeta <= 1e30``.
     V : float, optional
-        Velocity ratio v0/c, ``V > 0``. Default 1, so outputs read as P/V, A/V.
+        Velocity ratio v0/c, ``1e-100 <= V <= 1e100``. Default 1, so outputs
+        read as P/V, A/V.
+
+    Notes
+    -----
+    The supported ranges (:data:`SUPPORTED`) keep every product and square the
+    solvers form inside the normal float64 range. The paper's heads lie deep
+    inside them (mu ~ 0.05-10, K ~ 1e-4-1, zeta ~ 0-2, V ~ 1e-3); the sliders of
+    the book cover that box. A value the class accepts either solves or fails with
+    a ``ValueError`` naming the parameter (or the method's work limit) and the
+    supported range.
 
     Raises
     ------
@@ -86,14 +122,12 @@ class Params:
     V: float = 1.0
 
     def __post_init__(self):
-        object.__setattr__(self, "mu", check_real("mu", self.mu, low=0.0, allowed="mu > 0"))
-        object.__setattr__(self, "K", check_real("K", self.K, low=0.0, allowed="K > 0"))
-        object.__setattr__(
-            self,
-            "zeta",
-            check_real("zeta", self.zeta, low=0.0, low_open=False, allowed="zeta >= 0"),
-        )
-        object.__setattr__(self, "V", check_real("V", self.V, low=0.0, allowed="V > 0"))
+        for name in ("mu", "K", "zeta", "V"):
+            lo, hi = SUPPORTED[name]
+            allowed = f"{lo:g} <= {name} <= {hi:g}"
+            x = check_real(name, getattr(self, name), low=lo, low_open=False, high=hi,
+                           allowed=allowed)
+            object.__setattr__(self, name, x)
 
     # -- derived groups -----------------------------------------------------
     @property

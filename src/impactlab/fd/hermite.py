@@ -3,6 +3,7 @@ r"""``fd-hermite``: the exponential-Hermite container step, its mesh and its run
 from __future__ import annotations
 
 import math
+from array import array
 
 import numpy as np
 
@@ -266,12 +267,12 @@ def run_hermite(p: Params, M: int, nmax: int, stop: bool, t_design=None):
     coefs = _hermite_coefficients(p, tau)
     J = len(coefs)
     # histories at the mesh nodes; gl, gpl, gpr carry an offset of J (one unit)
-    gl = [V] * (J + 1)
+    gl = array("d", [V]) * (J + 1)  # array('d'): 8 bytes per value, not 32
     a0 = -2.0 * zom * V
     # one-sided slopes g'(t-) and g'(t+); g' = 0 for t < 0, g'(0+) = 2 a(0+)
-    gpl = [0.0] * (J + 1)
-    gpr = [0.0] * J + [2.0 * a0]
-    us, vs, as_ = [0.0], [V], [a0]
+    gpl = array("d", [0.0]) * (J + 1)
+    gpr = array("d", [0.0]) * J + array("d", [2.0 * a0])
+    us, vs, as_ = array("d", [0.0]), array("d", [V]), array("d", [a0])
 
     # runs of consecutive substeps with the same coefficients: run_end[j] is the
     # local index where the run containing substep j ends

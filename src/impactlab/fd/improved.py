@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from array import array
+
 from ..params import Params
 
 __all__ = ["run_improved"]
@@ -15,8 +17,8 @@ def run_improved(p: Params, M: int, nmax: int, stop: bool):
     dt = 0.5 / M
     om2, zom, mu, V = p.Omega2, p.zeta * p.Omega, p.mu, p.V
     beta = zom + mu
-    gl = [V] * (2 * M + 1)
-    us, vs, as_ = [0.0], [V], [-2.0 * zom * V]
+    gl = array("d", [V]) * (2 * M + 1)  # array('d'): 8 bytes per value, not 32
+    us, vs, as_ = array("d", [0.0]), array("d", [V]), array("d", [-2.0 * zom * V])
     if nmax == 0:
         return us, vs, as_, gl, None
     # one starting step with (41)-(42)

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
+from ..params import DEFAULT_T_MAX, Params, check_real
 
-from ..params import Params, check_real
-
-__all__ = ["METHODS", "cells_per_half", "default_max_time", "check_params", "check_method"]
+__all__ = ["METHODS", "MAX_STEPS", "MAX_FIELD", "cells_per_half", "default_max_time",
+           "check_params", "check_method"]
 
 #: The method names accepted by :func:`solve_fd`.
 METHODS = ("fd-paper", "fd-improved", "fd-hermite")
@@ -30,23 +29,27 @@ def cells_per_half(dt) -> int:
             f"dt must divide 1/2 into a whole number of cells ({allowed}); got dt={dt!r}, "
             f"for which 1/(2 dt) = {m_real:.12g}"
         )
-    if M > 5_000_000:
-        raise ValueError(f"dt must be at least 1e-7 ({allowed}), got dt={dt!r}")
+    if M > 500_000:
+        raise ValueError(f"dt must be at least 1e-6 ({allowed}), got dt={dt!r}")
     return M
 
 
 def default_max_time(params: Params) -> float:
-    """Default time limit of a solve that stops at the rebound.
+    """Default time limit of a solve that stops at the rebound: :data:`impactlab.DEFAULT_T_MAX`.
 
-    Ten times the rigid-body contact duration :math:`\\pi/(\\omega\\sqrt{1-\\alpha^2})`
-    of eq. (15) when :math:`\\alpha < 1`, clipped to [20, 5000]; 5000 otherwise
-    (an overdamped rigid body never rebounds, and the fluid model may not either).
+    The same for every method and every parameter set (the rule is in
+    :mod:`impactlab.params`); ``params`` is accepted for the interface only.
     """
-    om, al = params.omega, params.alpha
-    if al < 1.0:
-        tc = math.pi / (om * math.sqrt(1.0 - al * al))
-        return float(min(max(10.0 * tc, 20.0), 5000.0))
-    return 5000.0
+    check_params(params)
+    return DEFAULT_T_MAX
+
+
+#: Most (sub)steps one solve may take. The histories cost about 100 bytes per step
+#: (``array('d')`` delay lines and the float64 output arrays), so a solve stays
+#: under about 150 MB.
+MAX_STEPS = 1_000_000
+#: Most entries of a stored field (``store_field=True``): 160 MB of float64.
+MAX_FIELD = 20_000_000
 
 
 def check_params(params) -> Params:

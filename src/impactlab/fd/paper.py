@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from array import array
+
 from ..params import Params
 
 __all__ = ["run_paper"]
@@ -16,8 +18,8 @@ def run_paper(p: Params, M: int, nmax: int, stop: bool):
     D1 = om2 * dt + 2.0 * zom + 1.0 / dt + 2.0 * mu
     k_u, k_v, k_g = -om2 / D1, (1.0 / dt) / D1, 2.0 * mu / D1
     inv_dt = 1.0 / dt
-    gl = [V] * (2 * M + 1)
-    us, vs, as_ = [0.0], [V], [-2.0 * zom * V]
+    gl = array("d", [V]) * (2 * M + 1)  # array('d'): 8 bytes per value, not 32
+    us, vs, as_ = array("d", [0.0]), array("d", [V]), array("d", [-2.0 * zom * V])
     gl_app, us_app, vs_app, as_app = gl.append, us.append, vs.append, as_.append
     u, v = 0.0, V
     for n in range(nmax):

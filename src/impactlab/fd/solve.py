@@ -8,13 +8,20 @@ import numbers
 import numpy as np
 
 from ..params import check_real
-from .hermite import design_time, run_hermite
+from .hermite import design_time, hermite_mesh, run_hermite
 from .improved import run_improved
-from .inputs import cells_per_half, check_method, check_params, default_max_time
+from .inputs import (
+    MAX_FIELD,
+    MAX_STEPS,
+    cells_per_half,
+    check_method,
+    check_params,
+    default_max_time,
+)
 from .paper import run_paper
 from .solution import FDSolution, hermite_root
 
-__all__ = ["solve_fd"]
+__all__ = ["solve_fd", "estimate_end"]
 
 
 def _wrap_uniform(runner):
@@ -33,6 +40,68 @@ _RUNNERS = {
     "fd-improved": _wrap_uniform(run_improved),
     "fd-hermite": run_hermite,
 }
+
+
+def estimate_end(params, t_max: float) -> float | None:
+    """A cheap estimate of the rebound time, or None if it comes after ``t_max``.
+
+    ``fd-improved`` on a coarse grid (dt = 0.05, coarser for t_max > 6000 so that
+    at most 600,000 steps are taken, some 0.2 s). Used only to budget work before a
+    fine solve (:func:`solve_fd`, :class:`impactlab.exact.ExactSolution`): a
+    budget set from it is still enforced while the fine solve runs.
+    """
+    params = check_params(params)
+    t_max = check_real("t_max", t_max, low=0.0, high=1e6, allowed="0 < t_max <= 1e6")
+    M = max(1, min(10, int(600_000 // (2.0 * t_max))))
+    nmax = max(1, math.ceil(t_max * 2 * M - 1e-9))
+    us, vs, _, _, _ = run_improved(params, M, nmax, True)
+    if us[-1] > 0.0:
+        return None
+    return (len(us) - 1) / (2.0 * M)
+
+
+def _budget_error(dt, sub, T, needed, hint):
+    what = "substeps" if sub else "steps"
+    return ValueError(
+        f"dt={dt:g}: reaching t = {T:.6g} takes about {needed:,.0f} {what}, more than the "
+        f"limit of {MAX_STEPS:,} per solve{hint}"
+    )
+
+
+def _plan(params, method, dt, M, nmax, stop, t_design):
+    """Check the work budget (:data:`MAX_STEPS`) before a solve; return the (sub)steps
+    per unit time and the number of grid steps to run. Raises ValueError naming dt.
+
+    With ``stop`` (run to the rebound) a solve whose time limit is too far for the
+    budget is still run if :func:`estimate_end` puts the rebound within it.
+    """
+    twoM = 2 * M
+
+    def hint(T):
+        m_ok = max(1, int(MAX_STEPS // (2 * T)))
+        return (f" (use dt = 1/(2M) with M <= {m_ok}, i.e. dt >= {0.5 / m_ok:.3g}, or a "
+                f"shorter time limit)")
+
+    T = nmax / twoM
+    T_need = T
+    if nmax > MAX_STEPS:  # even the plain grid is over budget
+        t_est = estimate_end(params, T) if stop else None
+        if t_est is None:
+            raise _budget_error(dt, False, T, nmax, hint(T))
+        T_need = min(T, 1.2 * t_est + 2.0)
+        if T_need * twoM > MAX_STEPS:
+            raise _budget_error(dt, False, T_need, T_need * twoM,
+                                f" (the contact ends near t = {t_est:.4g}){hint(T_need)}")
+    per_unit = twoM
+    if method == "fd-hermite":
+        per_unit = len(hermite_mesh(params, M, t_design)[0]) - 1
+        if T_need * per_unit > MAX_STEPS:
+            t_est = estimate_end(params, T) if stop and T_need == T else None
+            if t_est is not None:
+                T_need = min(T, 1.2 * t_est + 2.0)
+            if T_need * per_unit > MAX_STEPS:
+                raise _budget_error(dt, True, T_need, T_need * per_unit, hint(T_need))
+    return per_unit, min(nmax, int(MAX_STEPS * twoM // per_unit))
 
 
 def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_field=False,
@@ -102,16 +171,14 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
                               allowed="0 < max_time <= 1e6")
         nmax = max(1, math.ceil(max_time * twoM - 1e-9))
         stop = True
-    if nmax > 50_000_000:
-        raise ValueError(
-            f"t_end/max_time divided by dt must be at most 5e7 steps, got {nmax} steps"
-        )
     if refine not in (True, False):
         raise ValueError(f"refine must be True or False, got {refine!r}")
     t_design = None
     if method == "fd-hermite" and refine:
         t_design = design_time(params, t_end, nmax / twoM)
-    us, vs, as_, gl, J, out_index, t_int, slopes = _RUNNERS[method](params, M, nmax, stop,
+    per_unit, n_run = _plan(params, method, dt, M, nmax, stop, t_design)
+    T = nmax / twoM
+    us, vs, as_, gl, J, out_index, t_int, slopes = _RUNNERS[method](params, M, n_run, stop,
                                                                      t_design)
     u_i = np.array(us)
     v_i = np.array(vs)
@@ -122,6 +189,9 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
     g_i = g_all[J:]
     # rebound: first mesh node n >= 1 with u <= 0, then the Hermite root inside that step
     below = np.nonzero(u_i[1:] <= 0.0)[0]
+    if n_run < nmax and not (stop and below.size):
+        raise _budget_error(dt, per_unit != twoM, T, nmax * per_unit / twoM,
+                            f" (not ended by t = {n_run / twoM:.6g}; use a larger dt)")
     if below.size:
         n = int(below[0]) + 1
         h = float(t_int[n] - t_int[n - 1])
@@ -147,6 +217,13 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
         nodes = {"t": t_int, "u": u_i, "v": v_i, "f": g_all[: n_int + 1],
                  "fpr": np.array(gpr[: n_int + 1]), "fpl": np.array(gpl[: n_int + 1])}
     x = t_field = fld = None
+    if store_field and (N // field_every + 1) * (twoM + 1) > MAX_FIELD:
+        raise ValueError(
+            f"field_every={field_every}: the stored field would hold "
+            f"{N // field_every + 1:,} x {twoM + 1} values, more than the limit of "
+            f"{MAX_FIELD:,}; use field_every >= {math.ceil((N + 1) * (twoM + 1) / MAX_FIELD)}"
+            f" or a larger dt"
+        )
     if store_field:
         gext = np.concatenate([np.full(twoM, params.V), g])  # gext[m] = g(t_{m - 2M})
         rows = np.arange(0, N + 1, field_every)
