@@ -36,20 +36,30 @@ INSTALL_STAMP := $(VENV)/.impactlab-install.stamp
 MATHJAX_VERSION      := 3.2.2
 REQUIREJS_VERSION    := 2.3.8
 HTMLMANAGER_VERSION  := 1.0.7
+UPLOT_VERSION        := 1.6.32
 VENDOR      := .vendor
 VENDOR_NPM  := $(VENDOR)/npm
 VENDOR_SITE := $(VENDOR)/site/_vendor
 # The versions are in the stamp's name, so bumping one re-fetches.
-VENDOR_STAMP := $(VENDOR)/.stamp-mathjax-$(MATHJAX_VERSION)-requirejs-$(REQUIREJS_VERSION)-html-manager-$(HTMLMANAGER_VERSION)
+VENDOR_STAMP := $(VENDOR)/.stamp-mathjax-$(MATHJAX_VERSION)-requirejs-$(REQUIREJS_VERSION)-html-manager-$(HTMLMANAGER_VERSION)-uplot-$(UPLOT_VERSION)
 
 BUILD_DIR  := _build
 HTML_INDEX := $(BUILD_DIR)/html/index.html
 BOOK_STAMP := $(BUILD_DIR)/.book.stamp
-# Everything the built book depends on. Notebooks execute at build time and import
-# impactlab, so the library sources count too.
+# Chapters execute through jupyter-cache (_config.yml: execute_notebooks: cache), keyed on
+# the code cells of each chapter. The cache and Sphinx's saved environment live here;
+# both are thrown away when the library changes (SRC_STAMP), so that every chapter is
+# re-executed against the new code. Editing one chapter re-executes that chapter only.
+JUPYTER_CACHE := $(BUILD_DIR)/.jupyter_cache
+SRC_STAMP  := $(BUILD_DIR)/.src.stamp
+SRC_INPUTS := $(shell find src -name '*.py' 2>/dev/null) pyproject.toml $(CONSTRAINTS)
+# What the chapters are made of (not what the build writes: nothing generated lands in
+# book/, but bytecode and notebook checkpoints are left out all the same).
 BOOK_INPUTS := _config.yml _toc.yml \
-	$(shell find book -type f -not -path '*/.ipynb_checkpoints/*' -not -path '*/__pycache__/*' 2>/dev/null) \
-	$(shell find src -name '*.py' 2>/dev/null)
+	$(shell find book web -type f -not -path '*/.ipynb_checkpoints/*' \
+		-not -path '*/__pycache__/*' -not -path '*/node_modules/*' 2>/dev/null)
+# One Sphinx build at a time in _build/ (both editions share the jupyter cache).
+BUILD_LOCK := flock $(BUILD_DIR)/.build.lock
 
 CHROMIUM := /usr/bin/chromium
 # apt-get needs root; CI runs as root, a developer without root gets sudo.
@@ -78,7 +88,8 @@ $(VENDOR_STAMP):
 	cd $(VENDOR_NPM) && npm pack --silent --no-fund --no-audit \
 		mathjax@$(MATHJAX_VERSION) \
 		requirejs@$(REQUIREJS_VERSION) \
-		@jupyter-widgets/html-manager@$(HTMLMANAGER_VERSION) >/dev/null
+		@jupyter-widgets/html-manager@$(HTMLMANAGER_VERSION) \
+		uplot@$(UPLOT_VERSION) >/dev/null
 	@# MathJax: only the browser build (es5/) is needed; its fonts load relative to it.
 	mkdir -p $(VENDOR_SITE)/mathjax
 	tar -xzf $(VENDOR_NPM)/mathjax-$(MATHJAX_VERSION).tgz -C $(VENDOR_SITE)/mathjax \
@@ -91,21 +102,35 @@ $(VENDOR_STAMP):
 	tar -xzf $(VENDOR_NPM)/jupyter-widgets-html-manager-$(HTMLMANAGER_VERSION).tgz \
 		-C $(VENDOR_SITE)/html-manager --strip-components=1 --exclude='*.map' \
 		package/dist package/LICENSE
+	@# uPlot (the live explorers' charts, web/src/explorers.js): the browser build and its CSS.
+	mkdir -p $(VENDOR_SITE)/uplot
+	tar -xzf $(VENDOR_NPM)/uplot-$(UPLOT_VERSION).tgz -C $(VENDOR_SITE)/uplot \
+		--strip-components=2 package/dist/uPlot.iife.min.js package/dist/uPlot.min.css
+	tar -xzf $(VENDOR_NPM)/uplot-$(UPLOT_VERSION).tgz -C $(VENDOR_SITE)/uplot \
+		--strip-components=1 package/LICENSE
 	test -f $(VENDOR_SITE)/mathjax/es5/tex-mml-chtml.js
 	test -f $(VENDOR_SITE)/requirejs/require.js
 	test -f $(VENDOR_SITE)/html-manager/dist/embed-amd.js
+	test -f $(VENDOR_SITE)/uplot/uPlot.iife.min.js
+	test -f $(VENDOR_SITE)/uplot/uPlot.min.css
 	touch $@
 
 vendor: $(VENDOR_STAMP)
 
 # ---------------------------------------------------------------- the book
 
-# A full build (--all) whenever any input changed: with execute_notebooks: force, Sphinx
-# would otherwise re-execute only the pages whose own source changed, and miss changes
-# in src/impactlab. -W -n --keep-going: every warning (and broken reference) is an
-# error, but all of them are reported in one run.
-$(BOOK_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(BOOK_INPUTS)
-	$(JB) build . --all -W -n --keep-going
+# A change in the library empties the jupyter cache and Sphinx's environments (of both
+# editions), so the next build of each re-reads and re-executes every chapter.
+$(SRC_STAMP): $(SRC_INPUTS)
+	mkdir -p $(BUILD_DIR)
+	$(BUILD_LOCK) rm -rf $(JUPYTER_CACHE) $(BUILD_DIR)/.doctrees $(BUILD_DIR)/student/_build/.doctrees
+	touch $@
+
+# Incremental: Sphinx re-reads the chapters whose source changed, and jupyter-cache
+# re-executes a chapter only if its code changed. -W -n --keep-going: every warning (and
+# broken reference) is an error, but all of them are reported in one run.
+$(BOOK_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(SRC_STAMP) $(BOOK_INPUTS)
+	$(BUILD_LOCK) $(JB) build . -W -n --keep-going
 	test -f $(HTML_INDEX)
 	test -f $(BUILD_DIR)/html/_vendor/mathjax/es5/tex-mml-chtml.js
 	touch $@
@@ -120,13 +145,14 @@ STUDENT_DIR   := $(BUILD_DIR)/student
 STUDENT_CFG   := .student-config.yml
 STUDENT_STAMP := $(STUDENT_DIR)/.book.stamp
 
-$(STUDENT_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(BOOK_INPUTS)
+$(STUDENT_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(SRC_STAMP) $(BOOK_INPUTS)
 	mkdir -p $(BUILD_DIR)
 	$(PY) -c "import yaml; c = yaml.safe_load(open('_config.yml')); \
 	c['title'] += ' (student edition)'; cfg = c['sphinx']['config']; \
 	cfg.update(impactlab_student_edition=True, html_copy_source=False, \
 	html_show_sourcelink=False); yaml.safe_dump(c, open('$(STUDENT_CFG)', 'w'))"
-	$(JB) build . --all -W -n --keep-going --config $(STUDENT_CFG) --path-output $(STUDENT_DIR)
+	$(BUILD_LOCK) $(JB) build . -W -n --keep-going --config $(STUDENT_CFG) \
+		--path-output $(STUDENT_DIR)
 	test -f $(STUDENT_DIR)/_build/html/index.html
 	touch $@
 
