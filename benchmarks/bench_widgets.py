@@ -1,66 +1,76 @@
-"""Latency of the explorers: time from a slider change to the updated figure.
+"""Kernel-side cost of one slider step of the explorers in JupyterLab.
 
-A "slider change" sets one slider's ``value`` in Python, which runs the widget's observer
-synchronously, as the kernel does when the browser sends the new value: the live solve
-(fd-hermite, cached by parameters, so every change here uses fresh values), the in-place
-update of the matplotlib artists, the Agg render and PNG encoding, and the new
-``Image.value`` and readout HTML. Not included: the comm message to the browser and the
-browser's repaint (no kernel here).
+The explorers (impactlab.widgets) compute and draw in the browser; when a slider moves,
+the front end sends the kernel one comm message ``{"method": "update", "state":
+{"mu": ...}}`` (plus the readouts it computed). This benchmark feeds such messages to
+the widget's own comm handler (``Widget._handle_msg``, what ipykernel calls): trait
+validation against the slider box, the trait change, and the echo the widget sends back
+(captured by a dummy comm, so no kernel is needed). Not included: the websocket and the
+browser's own solve and redraw (``web/`` benchmarks those in chromium).
 
-The changes cycle through the sliders (mu, K, zeta, V for the explorer; mu, K, zeta of
-alternating cases for the comparison and the field view) with values drawn uniformly
-over each slider's range (log-uniformly for mu and K), seeded; the first change of each
-slider goes to one end of its range and the second to the other, so the extremes are
-always included. The target (issue 5) is a median of at most 150 ms.
+The steps cycle through the parameters of each explorer with values drawn uniformly
+over each slider's range (log-uniformly for mu and K), seeded. The target (issue 10,
+item 7) is a median of at most 150 ms.
 
-Usage: python benchmarks/bench_widgets.py [--changes 30] [--seed 5] [--widgets explorer,...]
+Usage: python benchmarks/bench_widgets.py [--changes 30] [--seed 5]
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 
-import matplotlib
+import _machine
+import anywidget
+import ipywidgets
+import numpy as np
+from comm.base_comm import BaseComm
 
-matplotlib.use("Agg")
-
-import _machine  # noqa: E402
-import ipywidgets  # noqa: E402
-import numpy as np  # noqa: E402
-
-from impactlab.widgets import Comparison, Explorer, FieldView, clear_caches  # noqa: E402
+from impactlab.widgets import RANGES, Comparison, Explorer, FieldView
 
 TARGET_MS = 150.0
 
 
-def machine() -> str:
-    return _machine.machine(load=True, implementation=False, modules=(matplotlib, ipywidgets))
+class _DummyComm(BaseComm):
+    """A comm that records what the widget sends instead of sending it."""
+
+    def __init__(self, *args, **kwargs):
+        self.sent = 0
+        super().__init__(*args, **kwargs)
+
+    def publish_msg(self, msg_type, data=None, metadata=None, buffers=None, **keys):
+        self.sent += 1
 
 
-def slider_values(slider, n: int, rng: np.random.Generator) -> list[float]:
-    """n values over the slider's range: both ends first, then random ones."""
-    lo, hi = slider.min, slider.max
-    draws = [lo, hi] + list(rng.uniform(lo, hi, max(n - 2, 0)))
-    if hasattr(slider, "base"):  # FloatLogSlider: min and max are exponents
-        return [slider.base**e for e in draws[:n]]
-    return draws[:n]
+def _install_dummy_comm() -> None:
+    import comm
+
+    comm.create_comm = _DummyComm
+    ipywidgets.widgets.widget.comm.create_comm = _DummyComm
 
 
-def plan(sliders: list, n: int, rng: np.random.Generator) -> list[tuple]:
-    per = -(-n // len(sliders))
-    vals = [slider_values(s, per, rng) for s in sliders]
-    return [(sliders[i % len(sliders)], vals[i % len(sliders)][i // len(sliders)])
-            for i in range(n)]
+def values(key: str, n: int, rng: np.random.Generator) -> list[float]:
+    lo, hi = RANGES[key.rstrip("12")]
+    if key.rstrip("12") in ("mu", "K"):
+        return [float(math.exp(x)) for x in rng.uniform(math.log(lo), math.log(hi), n)]
+    return [float(x) for x in rng.uniform(lo, hi, n)]
 
 
-def measure(changes: list[tuple]) -> list[float]:
+def measure(widget, n: int, rng: np.random.Generator) -> list[float]:
+    keys = list(widget._keys)
+    plan = {k: values(k, n, rng) for k in keys}
     times = []
-    for slider, value in changes:
+    for i in range(n):
+        k = keys[i % len(keys)]
+        msg = {"content": {"data": {"method": "update", "state": {
+            k: plan[k][i], "readouts": {"contactDuration": 50.0 + i, "p0Min": -0.03}},
+            "buffer_paths": []}}, "buffers": []}
         t0 = time.perf_counter()
-        slider.value = value
+        widget._handle_msg(msg)
         times.append(time.perf_counter() - t0)
+        assert getattr(widget, k) == plan[k][i]
     return times
 
 
@@ -69,8 +79,8 @@ def report(name: str, times: list[float]) -> dict:
     row = {"widget": name, "changes": ms.size, "median_ms": float(np.median(ms)),
            "p90_ms": float(np.percentile(ms, 90)), "max_ms": float(ms.max())}
     ok = "OK" if row["median_ms"] <= TARGET_MS else "ABOVE TARGET"
-    print(f"{name:<28} n={row['changes']:>3}  median {row['median_ms']:6.1f} ms  "
-          f"p90 {row['p90_ms']:6.1f} ms  max {row['max_ms']:7.1f} ms  [{ok}]")
+    print(f"{name:<34} n={row['changes']:>3}  median {row['median_ms']:7.3f} ms  "
+          f"p90 {row['p90_ms']:7.3f} ms  max {row['max_ms']:7.3f} ms  [{ok}]")
     return row
 
 
@@ -78,48 +88,24 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--changes", type=int, default=30)
     ap.add_argument("--seed", type=int, default=5)
-    ap.add_argument("--widgets", default="explorer,comparison,field,time-slider,exact")
     args = ap.parse_args(argv)
-    which = set(args.widgets.split(","))
+    _install_dummy_comm()
     rng = np.random.default_rng(args.seed)
-    print(f"machine: {machine()}")
-    print(f"{args.changes} simulated slider changes per widget; target median <= "
-          f"{TARGET_MS:g} ms")
+    host = _machine.machine(load=True, implementation=False, modules=(anywidget, ipywidgets))
+    print(f"machine: {host}")
+    print(f"{args.changes} slider steps (comm update messages) per explorer; target "
+          f"median <= {TARGET_MS:g} ms")
     rows = []
-    if "explorer" in which:
-        clear_caches()
-        ex = Explorer()
-        s = ex.sliders
-        rows.append(report("Explorer (mu, K, zeta, V)",
-                           measure(plan([s["mu"], s["K"], s["zeta"], s["V"]],
-                                        args.changes, rng))))
-    if "comparison" in which:
-        clear_caches()
-        cmp = Comparison()
-        sl = [cmp.sides[i % 2][k] for i, k in enumerate(("mu", "K", "zeta", "mu", "K",
-                                                          "zeta"))]
-        rows.append(report("Comparison (both cases)", measure(plan(sl, args.changes, rng))))
-    if "field" in which:
-        clear_caches()
-        fv = FieldView()
-        s = fv.sliders
-        rows.append(report("FieldView (mu, K, zeta)",
-                           measure(plan([s["mu"], s["K"], s["zeta"]], args.changes, rng))))
-    if "time-slider" in which:
-        fv = FieldView()
-        frames = [(fv.frame, int(v)) for v in rng.integers(0, fv.frames, args.changes)]
-        rows.append(report("FieldView (time slider)", measure(frames)))
-    if "exact" in which:
-        # With the exact overlay on, every new parameter set builds an exact solution
-        # (fig7: ~0.3 s); reported for information, the target applies to the live curves.
-        clear_caches()
-        ex = Explorer(exact=True)
-        n = max(args.changes // 3, 4)
-        changes = plan([ex.sliders["mu"], ex.sliders["zeta"]], n, rng)
-        rows.append(report("Explorer + exact overlay", measure(changes)))
-    bad = [r for r in rows if r["widget"] != "Explorer + exact overlay"
-           and r["median_ms"] > TARGET_MS]
-    return 1 if bad else 0
+    for name, make in (("Explorer (mu, K, zeta, V)", lambda: Explorer("fig6")),
+                       ("Comparison (mu1 .. zeta2)", lambda: Comparison()),
+                       ("FieldView (mu, K, zeta, V)", lambda: FieldView("fig4"))):
+        t0 = time.perf_counter()
+        widget = make()
+        build = time.perf_counter() - t0
+        rows.append(report(name, measure(widget, args.changes, rng)))
+        print(f"{'':<34} (construction {build * 1e3:.0f} ms, messages echoed "
+              f"{widget.comm.sent})")
+    return 1 if any(r["median_ms"] > TARGET_MS for r in rows) else 0
 
 
 if __name__ == "__main__":
