@@ -726,9 +726,9 @@
       contactEnded: contactEnded,
       contactDuration: contactEnded ? tContact : null,
       tStop: contactEnded ? tContact : t[N],
-      p0Min: { t: p0Min.t, value: p0Min.value },
-      p0Max: { t: p0Max.t, value: p0Max.value },
-      accelPeak: { t: accelPeak.t, value: accelPeak.value },
+      p0Min: p0Min, // {t, value, index (the step it was found at)}
+      p0Max: p0Max,
+      accelPeak: accelPeak,
       nSteps: N,
       method: method,
       dt: dt,
