@@ -1,0 +1,573 @@
+r"""Acceleration injury criteria of the container: peak g and the Head Injury Criterion.
+
+Injury biomechanics judges a head impact by the head's acceleration: its peak, in
+units of standard gravity g = 9.80665 m/s^2, and the Head Injury Criterion (HIC) of
+the US standard FMVSS 208 (Versace 1971; the window limits of Hutchinson et al. 1998):
+
+.. math::
+
+    \mathrm{HIC}_W = \max_{t_1 < t_2,\; t_2 - t_1 \le W}\;
+    (t_2 - t_1)\left[\frac{1}{t_2 - t_1}\int_{t_1}^{t_2} \frac{|a(t)|}{g}\,dt\right]^{2.5},
+
+time in seconds, with W = 15 ms (HIC15) or 36 ms (HIC36). HIC is conventionally
+written without units (strictly g^2.5 s). This module computes both from the
+container acceleration ``u_tt`` of a solution of eqs (6)-(9) (the exact solution of
+:mod:`impactlab.exact` or a finite-difference solution of :mod:`impactlab.fd`), or
+from sampled histories.
+
+Units and sign
+--------------
+The solvers are dimensionless (eq. (5)): time in units of l/c, the acceleration
+``u_tt`` of a solve at velocity ratio ``V = v0/c``. A :class:`~impactlab.params.Scales`
+gives the physical units: ``t_hat = t * scales.time`` and, since the equations are
+linear in V, ``a_hat = (u_tt / V) * scales.acceleration`` with
+``scales.acceleration = c v0 / l``. So a preset solved at ``V = 1`` (outputs A/V) and
+``Scales(v0=5)`` describe an impact at 5 m/s; only ``scales.v0`` sets the speed. The
+paper's own scales (wave speed "a high 150 m/sec", l = 150 mm, one time unit = 1 ms)
+are :func:`paper_scales`. HIC grows as ``v0**2.5`` at fixed dimensionless parameters.
+
+The container moves toward the wall (u > 0) and is decelerated during the contact
+(u_tt < 0 for most of it). The criteria use the *magnitude* ``|u_tt|``, the
+one-dimensional resultant acceleration of the standard: a rebound of the fluid that
+briefly accelerates the container counts as much as a deceleration of the same size.
+
+Algorithm and resolution
+------------------------
+With the cumulative integral ``C(t) = int_0^t |a|``, the integral over any window is
+``C(t_2) - C(t_1)``. Window ends are restricted to the sample times; all pairs with
+``t_2 - t_1 <= W`` are scanned by lag (index difference k = 1, 2, ...), each lag
+vectorised over all start indices, stopping at the first lag for which no pair fits
+in the window: O(n w) work for n samples and w samples per window, exact over those
+pairs. For an exact solution the samples are a uniform grid of step ``dt`` (in l/c)
+and ``C`` is exact there: ``C`` is the sum of ``|u_t(b_{k+1}) - u_t(b_k)|`` between the
+sign changes ``b_k`` of ``u_tt`` (the zeros of the series' derivative), so the only
+approximation is that window ends lie on the grid: an error of second order in
+``dt`` at an interior maximum, and of first order (up to a fraction ``dt/W``)
+when the window limit is active and W is not a whole number of steps (at the
+paper's scales W = 15 and 36 time units, whole multiples of the default step).
+For sampled data ``C`` integrates the piecewise linear interpolant of ``|a|``
+exactly (the trapezoid rule, with the zero crossing inside a step where ``a``
+changes sign); for a finite-difference solution the
+window ends may be thinned to every few grid samples (``end_step``) while ``C``
+still uses all of them. The largest spacing of the window ends is returned as
+``HICResult.resolution``.
+
+References
+----------
+Versace J. (1971), A review of the severity index, SAE 710881. US Code of Federal
+Regulations, 49 CFR 571.208 (FMVSS 208), S6.2. Hutchinson J., Kaiser M. J. and
+Lankarani H. M. (1998), The Head Injury Criterion (HIC) functional, Applied
+Mathematics and Computation 96, 1-16.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+
+from .exact import ExactSolution
+from .fd import solve_fd
+from .fd.solution import FDSolution
+from .params import Params, Scales, check_real
+from .physical import G0, paper_estimates, scales_for_wave_speed
+
+__all__ = [
+    "G0",
+    "HIC15",
+    "HIC36",
+    "HICResult",
+    "paper_scales",
+    "hic_samples",
+    "hic",
+    "acceleration_history",
+    "peak_g",
+    "impact_criteria",
+    "survey",
+    "match_parameter",
+]
+
+#: The two standard HIC windows [s].
+HIC15 = 0.015
+HIC36 = 0.036
+
+#: Relative slack when comparing a window length to W: a window of exactly W built
+#: from float sample times may exceed W by a rounding error.
+_WINDOW_RTOL = 1e-9
+
+
+@dataclass(frozen=True)
+class HICResult:
+    """The Head Injury Criterion of one acceleration history, with its window.
+
+    Attributes
+    ----------
+    value : float
+        HIC for the maximal window ``window`` (g^2.5 s, written without units).
+    t1, t2 : float
+        The maximising window [s]; ``t2 - t1 <= window``.
+    window : float
+        The window limit W [s] (0.015 for HIC15, 0.036 for HIC36).
+    peak_g : float
+        Peak ``|a|`` in g over the history.
+    t_peak : float
+        Time of the peak [s].
+    resolution : float
+        Largest spacing of the sample times the window ends were chosen from [s].
+    """
+
+    value: float
+    t1: float
+    t2: float
+    window: float
+    peak_g: float
+    t_peak: float
+    resolution: float
+
+    @property
+    def duration(self) -> float:
+        """Length ``t2 - t1`` of the maximising window [s]."""
+        return self.t2 - self.t1
+
+
+def paper_scales(v0: float = 5.0) -> Scales:
+    """The paper's physical scales: wave speed 150 m/s, l = 150 mm, rho = 1020 kg/m^3.
+
+    One time unit l/c is then 1 ms. The paper gives no impact speed; ``v0`` [m/s]
+    (default 5) sets it (see :func:`impactlab.physical.scales_for_wave_speed`).
+    """
+    return scales_for_wave_speed(paper_estimates().wave_speed_paper, v0=v0)
+
+
+# -- the core: physical samples ------------------------------------------------
+def _check_samples(t, a, t_name="t", a_name="a"):
+    t = np.asarray(t, dtype=float)
+    a = np.asarray(a, dtype=float)
+    if t.ndim != 1 or a.ndim != 1:
+        raise ValueError(f"{t_name} and {a_name} must be one-dimensional arrays")
+    if t.size != a.size:
+        raise ValueError(f"{t_name} and {a_name} must have the same length, got {t.size} "
+                         f"and {a.size}")
+    if t.size < 2:
+        raise ValueError(f"{t_name} and {a_name} need at least 2 samples, got {t.size}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(a))):
+        raise ValueError(f"{t_name} and {a_name} must be finite (no NaN or inf)")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError(f"{t_name} must be strictly increasing")
+    return t, a
+
+
+def _check_window(window) -> float:
+    return check_real("window", window, low=0.0, high=1.0,
+                      allowed="0 < window <= 1 s (HIC15: 0.015, HIC36: 0.036)")
+
+
+def _cumulative_abs(t: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """int_0^t |a| of the piecewise-linear interpolant of the samples, at the samples."""
+    h = np.diff(t)
+    a0, a1 = a[:-1], a[1:]
+    same = a0 * a1 >= 0
+    m0, m1 = np.abs(a0), np.abs(a1)
+    s = m0 + m1
+    cross = np.divide(a0 * a0 + a1 * a1, 2.0 * s, out=np.zeros_like(s), where=s > 0)
+    pieces = np.where(same, 0.5 * (m0 + m1), cross) * h
+    return np.concatenate([[0.0], np.cumsum(pieces)])
+
+
+def _scan(t: np.ndarray, C: np.ndarray, window: float) -> tuple[float, int, int]:
+    """max over sample pairs i < j, t_j - t_i <= window, of D^2.5 / dt^1.5."""
+    limit = window * (1.0 + _WINDOW_RTOL)
+    best, bi, bj = -1.0, 0, 1
+    n = t.size
+    for k in range(1, n):
+        span = t[k:] - t[:-k]
+        ok = span <= limit
+        if not ok.any():
+            break  # t increasing: every longer lag is longer still
+        r = (C[k:] - C[:-k]) / span  # the window's mean |a|, >= 0
+        val = r * r * np.sqrt(r) * span  # span * r**2.5, without a power function
+        if not ok.all():
+            val[~ok] = -1.0
+        i = int(np.argmax(val))
+        if val[i] > best:
+            best, bi, bj = float(val[i]), i, i + k
+    return best, bi, bj
+
+
+def _result(t, C, a_abs, window, t_peak=None, peak=None) -> HICResult:
+    """Scan t, C (seconds, g s) for the HIC; the peak from a_abs unless given."""
+    value, i, j = _scan(t, C, window)
+    if peak is None:
+        k = int(np.argmax(a_abs))
+        peak, t_peak = float(a_abs[k]), float(t[k])
+    return HICResult(value=value, t1=float(t[i]), t2=float(t[j]), window=window,
+                     peak_g=peak, t_peak=t_peak, resolution=float(np.max(np.diff(t))))
+
+
+def hic_samples(t, a_g, window: float = HIC15) -> HICResult:
+    """HIC and peak g of a sampled acceleration history in physical units.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], strictly increasing, at least 2.
+    a_g : array_like
+        Acceleration at those times in g (either sign; ``|a_g|`` is used).
+        Between samples it is taken as linear.
+    window : float, optional
+        The window limit W [s], ``0 < W <= 1``; default 0.015 (HIC15).
+
+    Returns
+    -------
+    HICResult
+
+    Raises
+    ------
+    ValueError
+        For arrays of different lengths, fewer than 2 samples, non-finite values,
+        times not strictly increasing, or a window outside ``0 < window <= 1``.
+
+    Examples
+    --------
+    A constant 50 g for 10 ms: HIC15 = 50**2.5 * 0.010.
+
+    >>> t = np.linspace(0.0, 0.010, 101)
+    >>> round(hic_samples(t, np.full(101, 50.0)).value, 6) == round(50**2.5 * 0.010, 6)
+    True
+    """
+    t, a = _check_samples(t, a_g, "t", "a_g")
+    window = _check_window(window)
+    return _result(t, _cumulative_abs(t, a), np.abs(a), window)
+
+
+# -- solutions and dimensionless samples -------------------------------------------
+def _check_scales(scales) -> Scales:
+    if not isinstance(scales, Scales):
+        raise ValueError(f"scales must be an impactlab.Scales (e.g. criteria.paper_scales()), "
+                         f"got {type(scales).__name__}")
+    return scales
+
+
+def _units(scales: Scales, V: float) -> tuple[float, float]:
+    """Seconds per time unit, g per unit of u_tt at velocity ratio V."""
+    return scales.time, scales.acceleration / (V * G0)
+
+
+def _exact_samples(sol: ExactSolution, dt: float):
+    """Uniform samples of the exact contact with the exact int_0^t |u_tt| there."""
+    if not sol.contact_ended:
+        raise ValueError(f"the exact solution's contact had not ended by t_max = "
+                         f"{sol.t_max:.6g}; the criteria need the whole pulse (raise t_max)")
+    T = sol.t_end
+    n = max(2, math.ceil(T / dt - 1e-9) + 1)
+    t = np.minimum(np.arange(n) * dt, T)
+    t[-1] = T
+    zeros, _, _ = sol.critical_points("v")  # sign changes of u_tt inside the pieces
+    b = np.concatenate([[0.0], zeros[(zeros > 0) & (zeros < T)]])
+    vb = np.atleast_1d(sol.v(b))
+    Cb = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(vb)))])
+    k = np.searchsorted(b, t, side="right") - 1
+    C = Cb[k] + np.abs(sol.v(t) - vb[k])
+    return t, C, np.abs(sol.a(t))
+
+
+def _fd_samples(sol: FDSolution):
+    """The FD grid samples over the contact (ending exactly at the rebound)."""
+    if not sol.contact_ended:
+        raise ValueError(f"the finite-difference solve stopped at t = {sol.t_stop:.6g} "
+                         f"({sol.stop_reason}) before the rebound; the criteria need the "
+                         f"whole pulse (raise max_time)")
+    tc = sol.t_contact
+    keep = sol.t < tc
+    t = np.append(sol.t[keep], tc)
+    a = np.append(sol.a[keep], float(sol.at([tc])["a"][0]))
+    return t, a
+
+
+def acceleration_history(source, scales: Scales, *, V: float = 1.0):
+    """Time [s] and container acceleration [g] of a solution's contact, or of samples.
+
+    Parameters
+    ----------
+    source : ExactSolution, FDSolution or (t, a)
+        A solution (an FD solution's grid samples over the contact, an exact
+        solution at 2001 equally spaced times), or dimensionless samples: times in
+        l/c and ``u_tt`` of a solve at velocity ratio ``V``.
+    scales : Scales
+        Physical scales (:func:`paper_scales` or your own).
+    V : float, optional
+        Velocity ratio of dimensionless samples; ignored for solutions (their
+        ``params.V`` is used). Default 1 (outputs A/V).
+
+    Returns
+    -------
+    t_s, a_g : ndarray
+        Signed acceleration (negative = deceleration, toward the wall).
+    """
+    scales = _check_scales(scales)
+    if isinstance(source, ExactSolution):
+        if not source.contact_ended:
+            raise ValueError("the exact solution's contact had not ended; raise t_max")
+        t = np.linspace(0.0, source.t_end, 2001)
+        ts, ag = _units(scales, source.params.V)
+        return t * ts, source.a(t) * ag
+    if isinstance(source, FDSolution):
+        t, a = _fd_samples(source)
+        ts, ag = _units(scales, source.params.V)
+        return t * ts, a * ag
+    t, a = _dimensionless_samples(source, V)
+    ts, ag = _units(scales, V)
+    return t * ts, a * ag
+
+
+def _dimensionless_samples(source, V):
+    try:
+        t, a = source
+    except (TypeError, ValueError):
+        raise ValueError("source must be an ExactSolution, an FDSolution or a pair of "
+                         f"arrays (t, a), got {type(source).__name__}") from None
+    check_real("V", V, low=0.0, allowed="V > 0")
+    return _check_samples(t, a, "t", "a")
+
+
+def _end_stride(end_step, dt_grid: float) -> int:
+    """Window ends every ``stride`` grid samples, for a spacing ``end_step`` in l/c."""
+    if end_step is None:
+        return 1
+    end_step = check_real("end_step", end_step, low=0.0, high=1.0,
+                          allowed="0 < end_step <= 1 (in l/c), a whole multiple of the "
+                                  "solution's dt")
+    stride = round(end_step / dt_grid)
+    if stride < 1 or abs(stride * dt_grid - end_step) > 1e-9 * end_step:
+        raise ValueError(f"end_step must be a whole multiple of the solution's dt = "
+                         f"{dt_grid:.6g} (0 < end_step <= 1), got {end_step!r}")
+    return stride
+
+
+def _ends(t, C, stride):
+    """Every stride-th sample, and the last one (the end of the contact)."""
+    if stride == 1:
+        return t, C
+    keep = np.arange(0, t.size, stride)
+    if keep[-1] != t.size - 1:
+        keep = np.append(keep, t.size - 1)
+    return t[keep], C[keep]
+
+
+def hic(source, scales: Scales, window: float = HIC15, *, dt: float = 0.01,
+        end_step: float | None = None, V: float = 1.0) -> HICResult:
+    """HIC and peak g of an impact from the container acceleration, in physical units.
+
+    Parameters
+    ----------
+    source : ExactSolution, FDSolution or (t, a)
+        The impact: an exact solution (:func:`impactlab.exact.solve_exact`), a
+        finite-difference solution (:func:`impactlab.fd.solve_fd`, its grid samples
+        over the contact), or dimensionless samples ``(t, a)``: times in l/c
+        (strictly increasing) and ``u_tt`` at velocity ratio ``V``. A solution's
+        contact must have ended (the whole pulse is needed).
+    scales : Scales
+        Physical scales: :func:`paper_scales` (the paper's 150 m/s, 150 mm, an
+        impact at 5 m/s by default) or your own, e.g. from
+        :meth:`Params.from_physical`.
+    window : float, optional
+        The window limit W [s], ``0 < W <= 1``: :data:`HIC15` (default) or :data:`HIC36`.
+    dt : float, optional
+        Exact solution only: the step of the uniform grid of window ends, in l/c
+        (``0 < dt <= 1``; default 0.01, 10 microseconds at the paper's scales).
+    end_step : float, optional
+        FD solution only: the spacing of the window ends in l/c, a whole multiple
+        of the solution's ``dt`` (default: the solution's ``dt``). The integral
+        still uses every grid sample; only the choice of window ends is coarser
+        (the cost falls as the square of the stride).
+    V : float, optional
+        Velocity ratio of dimensionless samples (ignored for solutions). Default 1.
+
+    Returns
+    -------
+    HICResult
+        ``value``, the window ``t1``, ``t2`` [s], ``peak_g`` and ``t_peak`` [s]. For
+        the exact solution ``peak_g`` is the exact peak (``accel_peak``); for an FD
+        solution the parabola-refined grid peak; for samples the largest sample.
+
+    Raises
+    ------
+    ValueError
+        For an unknown source, bad scales, window, dt, end_step, V or samples, or
+        a contact that had not ended.
+
+    Notes
+    -----
+    See the module docstring for the sign convention and the algorithm.
+    """
+    scales = _check_scales(scales)
+    window = _check_window(window)
+    if isinstance(source, ExactSolution):
+        dt = check_real("dt", dt, low=0.0, high=1.0, allowed="0 < dt <= 1 (in l/c)")
+        t, C, a_abs = _exact_samples(source, dt)
+        ts, ag = _units(scales, source.params.V)
+        pk = source.accel_peak
+        return _result(t * ts, C * ts * ag, a_abs * ag, window,
+                       t_peak=pk.t * ts, peak=abs(pk.value) * ag)
+    if isinstance(source, FDSolution):
+        stride = _end_stride(end_step, source.dt)
+        t, a = _fd_samples(source)
+        ts, ag = _units(scales, source.params.V)
+        pk = source.accel_peak
+        te, Ce = _ends(t, _cumulative_abs(t, a), stride)
+        return _result(te * ts, Ce * ts * ag, None, window,
+                       t_peak=pk.t * ts, peak=abs(pk.value) * ag)
+    t, a = _dimensionless_samples(source, V)
+    ts, ag = _units(scales, V)
+    return hic_samples(t * ts, a * ag, window)
+
+
+def peak_g(source, scales: Scales, *, V: float = 1.0) -> tuple[float, float]:
+    """Peak ``|u_tt|`` in g and its time [s]; ``source`` and ``V`` as for :func:`hic`."""
+    scales = _check_scales(scales)
+    if isinstance(source, ExactSolution | FDSolution):
+        pk = source.accel_peak
+        ts, ag = _units(scales, source.params.V)
+        return abs(pk.value) * ag, pk.t * ts
+    t, a = _dimensionless_samples(source, V)
+    ts, ag = _units(scales, V)
+    k = int(np.argmax(np.abs(a)))
+    return float(abs(a[k]) * ag), float(t[k] * ts)
+
+
+# -- studies ---------------------------------------------------------------------
+def impact_criteria(source, scales: Scales, *, dt: float = 0.01,
+                    end_step: float | None = None) -> dict:
+    """HIC15, HIC36, peak g and the most negative contrecoup pressure of a solution.
+
+    Parameters
+    ----------
+    source : ExactSolution or FDSolution
+        With its contact ended.
+    scales : Scales
+    dt, end_step : float, optional
+        The window-end grid of an exact or FD solution (see :func:`hic`).
+
+    Returns
+    -------
+    dict
+        ``mu``, ``K``, ``zeta``, ``V``; ``hic15``, ``hic36`` (:class:`HICResult`);
+        ``peak_g``, ``t_peak`` [s]; ``p0_min`` (the most negative P(0,t)/V,
+        dimensionless), ``p0_min_kPa`` (the same in kPa, ``p0_min * rho c v0``),
+        ``t_p0_min`` [s]; ``contact`` [s], the contact duration.
+    """
+    if not isinstance(source, ExactSolution | FDSolution):
+        raise ValueError(f"source must be an ExactSolution or FDSolution, got "
+                         f"{type(source).__name__}")
+    scales = _check_scales(scales)
+    kw = {"dt": dt} if isinstance(source, ExactSolution) else {"end_step": end_step}
+    h15 = hic(source, scales, HIC15, **kw)
+    h36 = hic(source, scales, HIC36, **kw)
+    p = source.params
+    pm = source.p0_min
+    return {"mu": p.mu, "K": p.K, "zeta": p.zeta, "V": p.V, "hic15": h15, "hic36": h36,
+            "peak_g": h15.peak_g, "t_peak": h15.t_peak, "p0_min": pm.value / p.V,
+            "p0_min_kPa": pm.value / p.V * scales.pressure / 1e3,
+            "t_p0_min": pm.t * scales.time, "contact": source.t_contact * scales.time}
+
+
+def survey(params_list, scales: Scales, *, method: str = "fd-hermite", dt: float = 0.02,
+           end_step: float | None = 0.1, max_time: float | None = None) -> list[dict]:
+    """:func:`impact_criteria` for many parameter sets, solved by finite differences.
+
+    Parameters
+    ----------
+    params_list : iterable of Params
+    scales : Scales
+    method : str, optional
+        An :func:`impactlab.fd.solve_fd` method; default ``"fd-hermite"`` (fourth
+        order, fast).
+    dt : float, optional
+        Time step in l/c (default 0.02).
+    end_step : float, optional
+        Spacing of the HIC window ends in l/c (default 0.1: 0.1 ms at the paper's
+        scales, the 10 kHz of crash-test data); None for every grid sample.
+    max_time : float, optional
+        Passed to :func:`solve_fd`.
+
+    Returns
+    -------
+    list of dict
+        One :func:`impact_criteria` record per parameter set whose contact ended,
+        each with ``"ended": True``; a set whose contact had not ended by
+        ``max_time`` gives ``{"mu", "K", "zeta", "V", "ended": False}`` only.
+    """
+    scales = _check_scales(scales)
+    out = []
+    for p in params_list:
+        sol = solve_fd(p, method=method, dt=dt, max_time=max_time)
+        if not sol.contact_ended:
+            out.append({**p.as_dict(), "ended": False})
+            continue
+        out.append({**impact_criteria(sol, scales, end_step=end_step), "ended": True})
+    return out
+
+
+def match_parameter(params: Params, vary: str, bracket, target: float,
+                    measure: Callable[[Params], float], *, xtol: float = 1e-9) -> Params:
+    """The parameter set, one parameter changed, at which ``measure`` equals ``target``.
+
+    Solves ``measure(params.replace(vary=x)) = target`` for x in the bracket with
+    mpmath's bracketing Anderson-Bjoerck solver (``mpmath.findroot(...,
+    solver="anderson")``).
+
+    Parameters
+    ----------
+    params : Params
+        The other parameters.
+    vary : {"mu", "K", "zeta"}
+        The parameter to change.
+    bracket : (float, float)
+        ``lo < hi``, allowed values of ``vary``, with ``measure - target`` of
+        opposite signs at the two ends.
+    target : float
+        The value to match (e.g. another impact's HIC15).
+    measure : callable
+        Params -> float, e.g. ``lambda p: hic(solve_exact(p), scales).value``.
+    xtol : float, optional
+        Tolerance on x, relative to the bracket's width.
+
+    Returns
+    -------
+    Params
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``vary``, a bad bracket, or no sign change over it.
+    """
+    if vary not in ("mu", "K", "zeta"):
+        raise ValueError(f"vary must be 'mu', 'K' or 'zeta', got {vary!r}")
+    try:
+        lo, hi = (float(x) for x in bracket)
+    except (TypeError, ValueError):
+        raise ValueError(f"bracket must be a pair (lo, hi), got {bracket!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise ValueError(f"bracket must satisfy lo < hi (finite), got {bracket!r}")
+    target = check_real("target", target, allowed="a finite number")
+
+    def f(x):
+        return measure(params.replace(**{vary: float(x)})) - target
+
+    f_lo, f_hi = f(lo), f(hi)
+    if f_lo == 0.0:
+        return params.replace(**{vary: lo})
+    if f_hi == 0.0:
+        return params.replace(**{vary: hi})
+    if (f_lo > 0) == (f_hi > 0):
+        raise ValueError(f"measure - target has the same sign at both ends of the bracket "
+                         f"{vary} = {lo:.6g} ({f_lo:+.4g}) and {hi:.6g} ({f_hi:+.4g})")
+    x = float(mpmath.findroot(f, (lo, hi), solver="anderson", tol=xtol * (hi - lo),
+                              maxsteps=200, verify=False))
+    if not lo <= x <= hi:
+        raise ValueError(f"the root search for {vary} left the bracket [{lo:.6g}, {hi:.6g}]")
+    return params.replace(**{vary: x})
+
