@@ -174,8 +174,25 @@ chromium: $(CHROMIUM)
 lint: $(INSTALL_STAMP)
 	$(RUFF) check src tests
 
-test: $(INSTALL_STAMP) $(CHROMIUM) $(BOOK_STAMP) $(STUDENT_STAMP)
+# The browser solver (web/src/solver.js) is tested with node's built-in runner against
+# golden results of the Python solvers, written under _build/golden/ by
+# web/test/make_golden.py whenever the library or the generator changes.
+GOLDEN_DIR   := $(BUILD_DIR)/golden
+GOLDEN_STAMP := $(GOLDEN_DIR)/.stamp
+JS_TEST      := IMPACTLAB_GOLDEN=$(GOLDEN_DIR) node --test web/test/
+
+$(GOLDEN_STAMP): $(INSTALL_STAMP) web/test/make_golden.py \
+		$(shell find src/impactlab -name '*.py' 2>/dev/null)
+	$(PY) web/test/make_golden.py $(GOLDEN_DIR)
+	touch $@
+
+.PHONY: js-test
+js-test: $(GOLDEN_STAMP)
+	$(JS_TEST)
+
+test: $(INSTALL_STAMP) $(CHROMIUM) $(BOOK_STAMP) $(STUDENT_STAMP) $(GOLDEN_STAMP)
 	$(RUFF) check src tests
+	$(JS_TEST)
 	$(PY) -m pytest
 
 # ---------------------------------------------------------------- working live
