@@ -1,5 +1,5 @@
 # Jupyter Book 1.x configuration (pinned via constraints-book.txt; build with `make book`).
-title: impactlab
+title: "Contrecoup pressure in a struck skull: the Liu–von Rosenberg (1973) model, computed"
 author: impactlab contributors
 logo: ""
 
@@ -28,9 +28,12 @@ exclude_patterns:
 only_build_toc_files: false
 
 execute:
-  # Always execute at build time: a cache keyed on cell source would not notice changes
-  # in src/impactlab. The Makefile only rebuilds when an input changed.
-  execute_notebooks: force
+  # Through jupyter-cache, keyed on each chapter's code cells: editing one chapter
+  # re-executes that chapter only. The cache is in _build/ (relative to the repository
+  # root, where make runs the build), shared by both editions; the Makefile empties it
+  # whenever src/impactlab changes, so no chapter ever shows output of older library code.
+  execute_notebooks: cache
+  cache: _build/.jupyter_cache
   timeout: 600            # seconds per cell
   allow_errors: false
   raise_on_error: true    # a failing cell fails the build
@@ -68,6 +71,10 @@ sphinx:
   local_extensions:
     dedupe_js: book/_ext   # works around duplicated inline scripts in Sphinx 7.4
     student_edition: book/_ext   # `make book-student`: removes every solution
+    bibstyle: book/_ext   # author-year labels in the list, as in the text
+    no_thebe: book/_ext   # no Thebe/Binder scripts or configuration in the pages
+    book_meta: book/_ext   # version, date, licence and citation in every page's footer
+    live_explorers: book/_ext   # the live explorers' scripts, on their pages only
   config:
     # Offline build: every script comes from the site itself, never from a CDN.
     # .vendor/site/ is filled by `make vendor` from the npm registry and copied to the
@@ -104,8 +111,18 @@ sphinx:
     html_context:
       default_mode: light
     bibtex_reference_style: author_year
+    bibtex_default_style: authoryear
     # Markdown displayed by a cell (tables built in code) is parsed as MyST
     nb_render_markdown_format: myst
     # true only in the student edition (make book-student writes its own config)
     impactlab_student_edition: false
     html_show_copyright: false
+    # The explorers (impactlab.widgets) output both a widget view and text/html: the
+    # HTML book shows the text/html one, which runs in the page without a kernel.
+    nb_mime_priority_overrides:
+      - [html, text/html, 0]
+      - [html, application/vnd.jupyter.widget-view+json, 10]
+    # The public repository, linked from the chapters (`{repository}` role of
+    # book/_ext/live_explorers.py, for `make lab`). A placeholder: set it to where the
+    # book's sources are published (README.md, "Working live").
+    impactlab_repository_url: https://example.org/impactlab
