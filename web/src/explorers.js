@@ -69,7 +69,7 @@
     if (!isFinite(x)) return x > 0 ? "inf" : "−inf";
     var out;
     if (x === 0) {
-      out = "0";
+      out = Object.is(x, -0) ? "-0" : "0";
     } else {
       var s = x.toExponential(digits - 1);
       var e = parseInt(s.slice(s.indexOf("e") + 1), 10);
@@ -104,7 +104,7 @@
   }
 
   function rangeText(sp) {
-    return fmt(sp.lo, 6) + " to " + fmt(sp.hi, 6);
+    return "between " + fmt(sp.lo, 6) + " and " + fmt(sp.hi, 6);
   }
 
   var NUMBER_RE = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
@@ -116,15 +116,15 @@
     if (typeof raw === "string") {
       var s = raw.trim();
       if (!NUMBER_RE.test(s)) {
-        throw new Error(name + " must be a number from " + rangeText(sp) + ", got '" + raw + "'");
+        throw new Error(name + " must be a number " + rangeText(sp) + ", got '" + raw + "'");
       }
       x = Number(s);
     }
     if (typeof x !== "number" || !isFinite(x)) {
-      throw new Error(name + " must be a finite number from " + rangeText(sp) + ", got " + String(raw));
+      throw new Error(name + " must be a finite number " + rangeText(sp) + ", got " + String(raw));
     }
     if (x < sp.lo || x > sp.hi) {
-      throw new Error(name + " must lie from " + rangeText(sp) + " (the slider's range), got " + shortNumber(x));
+      throw new Error(name + " must lie " + rangeText(sp) + " (the slider's range), got " + shortNumber(x));
     }
     return x;
   }

@@ -1,0 +1,256 @@
+// Tests of the pure logic of web/src/explorers.js (node --test): number formatting, the
+// URL hash contract, decimation, joining series, the comparison's verdict, preset matching
+// and the slider scales. The DOM side is driven in chromium (benchmarks/ and the book's
+// browser tests).
+"use strict";
+const test = require("node:test");
+const assert = require("node:assert/strict");
+
+require("../src/explorers.js");
+const I = globalThis.ImpactLab.explorers._internals;
+const spec = I.specFor();
+const EXPLORER_KEYS = { mu: { spec: spec.mu }, K: { spec: spec.K }, zeta: { spec: spec.zeta }, V: { spec: spec.V } };
+
+// a small deterministic generator (mulberry32), so failures reproduce
+function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function significantDigits(s) {
+  const digits = s.replace(/^-/, "").replace(".", "").replace(/^0+/, "");
+  return digits.length;
+}
+
+test("plainDecimal: no exponent, >= 12 significant digits, reads back within 15 digits", () => {
+  const r = rng(1);
+  const xs = [0.5, -0.0451715388456816, 1.5e-7, -3.2e-12, 59.6102046103587, 1959.47123905601, 1e21, 6.02e23, 123456789012345680000];
+  for (let i = 0; i < 2000; i++) xs.push((r() < 0.5 ? -1 : 1) * Math.pow(10, -15 + 30 * r()));
+  for (const x of xs) {
+    const s = I.plainDecimal(x);
+    assert.match(s, /^-?\d+(\.\d+)?$/, `${x} -> ${s}`);
+    assert.ok(significantDigits(s) >= 12, `${x} -> ${s}`);
+    assert.equal(Number(s), Number(x.toPrecision(15)), `${x} -> ${s}`);
+  }
+});
+
+test("plainDecimal: known strings and the values that have none", () => {
+  assert.equal(I.plainDecimal(1.5e-7), "0.000000150000000000000");
+  assert.equal(I.plainDecimal(-2.5e-3), "-0.00250000000000000");
+  assert.equal(I.plainDecimal(1.23e21), "1230000000000000000000");
+  assert.equal(I.plainDecimal(0), "0");
+  for (const bad of [null, undefined, NaN, Infinity, -Infinity, "1"]) assert.equal(I.plainDecimal(bad), "");
+});
+
+test("fmt matches Python's format(x, '.4g') / '.3g' with a true minus sign", () => {
+  // expected strings printed by Python 3 (f"{x:.4g}", f"{x:.3g}")
+  const cases = [
+    [0.00012345, "0.0001234", "0.000123"], [1.2345e-5, "1.234e-05", "1.23e-05"],
+    [-59.6102, "-59.61", "-59.6"], [12345.6, "1.235e+04", "1.23e+04"], [0.01, "0.01", "0.01"],
+    [0.5, "0.5", "0.5"], [2.0, "2", "2"], [0.07071067811865475, "0.07071", "0.0707"],
+    [-0.0451715388456816, "-0.04517", "-0.0452"], [9999.5, "1e+04", "1e+04"], [99999, "1e+05", "1e+05"],
+    [1e16, "1e+16", "1e+16"], [0.0001, "0.0001", "0.0001"], [-0.0, "-0", "-0"]
+  ];
+  for (const [x, g4, g3] of cases) {
+    assert.equal(I.fmt(x), g4.replace(/-/g, "−"), `${x} .4g`);
+    assert.equal(I.fmt(x, 3), g3.replace(/-/g, "−"), `${x} .3g`);
+  }
+  assert.equal(I.fmt(null), "–");
+});
+
+test("parseHash: the contract's example sets the explorer", () => {
+  const r = I.parseHash("#mu=0.2&K=0.002&zeta=1.5&V=0.03", EXPLORER_KEYS);
+  assert.deepEqual(r.values, { mu: 0.2, K: 0.002, zeta: 1.5, V: 0.03 });
+  assert.deepEqual(r.errors, []);
+  assert.equal(r.found, true);
+});
+
+test("parseHash: other explorers' keys are left alone, no hash is no error", () => {
+  const r = I.parseHash("#mu1=0.4&K1=0.002&zeta1=0.5&mu2=0.5&K2=0.01&zeta2=0.5", EXPLORER_KEYS);
+  assert.deepEqual(r.values, {});
+  assert.deepEqual(r.errors, []);
+  assert.equal(r.found, false);
+  for (const h of ["", "#", "#&&", null, undefined]) {
+    const q = I.parseHash(h, EXPLORER_KEYS);
+    assert.deepEqual([q.values, q.errors, q.found], [{}, [], false]);
+  }
+});
+
+test("parseHash: bad values give a message naming the key and the range, never a value", () => {
+  const bad = ["abc", "", "1e", "0x10", "NaN", "Infinity", "-Infinity", "1,5", "0.2.3", "--1", "½", "1e400", "%20", "50", "0.01", "-1", "10.0001"];
+  for (const v of bad) {
+    const r = I.parseHash("#mu=" + v, EXPLORER_KEYS);
+    assert.equal(Object.prototype.hasOwnProperty.call(r.values, "mu"), false, `mu=${v} gave ${r.values.mu}`);
+    assert.equal(r.errors.length, 1, `mu=${v}`);
+    assert.match(r.errors[0], /mu/);
+    assert.match(r.errors[0], /between 0\.05 and 10/);
+  }
+  const broken = I.parseHash("#mu=%E0%A4%A&K=0.5", EXPLORER_KEYS);
+  assert.equal(broken.errors.length, 1);
+  assert.deepEqual(broken.values, { K: 0.5 });
+});
+
+test("parseHash: the slider extremes are accepted, exponents and signs read", () => {
+  const r = I.parseHash("#mu=0.05&K=1e-4&zeta=0&V=0.1", EXPLORER_KEYS);
+  assert.deepEqual(r.values, { mu: 0.05, K: 1e-4, zeta: 0, V: 0.1 });
+  const q = I.parseHash("#mu=10&K=1&zeta=2&V=5e-3", EXPLORER_KEYS);
+  assert.deepEqual(q.values, { mu: 10, K: 1, zeta: 2, V: 0.005 });
+  assert.deepEqual(I.parseHash("#mu=+0.3&zeta=.5", EXPLORER_KEYS).values, { mu: 0.3, zeta: 0.5 });
+  assert.deepEqual(I.parseHash("mu=3&mu=4", EXPLORER_KEYS).values, { mu: 4 }, "the last one counts");
+});
+
+test("parseHash: a choice key accepts only its choices", () => {
+  const keys = Object.assign({ method: { choices: ["fd-hermite", "fd-improved"] } }, EXPLORER_KEYS);
+  assert.deepEqual(I.parseHash("#method=fd-improved", keys).values, { method: "fd-improved" });
+  const r = I.parseHash("#method=fd-paper", keys);
+  assert.deepEqual(r.values, {});
+  assert.match(r.errors[0], /fd-hermite, fd-improved/);
+});
+
+test("formatHash: writes own keys, keeps the others, and reads back", () => {
+  const h = I.formatHash("#mu1=0.4&mu=3&foo=a%20b", { mu: 0.2, K: 0.002, zeta: 1.5, V: 0.03 });
+  assert.equal(h, "#mu1=0.4&foo=a%20b&mu=0.2&K=0.002&zeta=1.5&V=0.03");
+  const r = rng(7);
+  for (let i = 0; i < 500; i++) {
+    const v = { mu: 0.05 * Math.pow(200, r()), K: Math.pow(10, -4 * r()), zeta: 2 * r(), V: 0.005 + 0.095 * r() };
+    const back = I.parseHash(I.formatHash("", v), EXPLORER_KEYS);
+    assert.deepEqual(back.values, v);
+    assert.deepEqual(back.errors, []);
+  }
+});
+
+test("decimate keeps every spike and the extremes, in order, within budget", () => {
+  const r = rng(3);
+  for (const n of [10, 1000, 5963, 195949]) {
+    const x = new Float64Array(n), y = new Float64Array(n);
+    for (let i = 0; i < n; i++) { x[i] = 0.01 * i; y[i] = Math.sin(i / 7) + 0.01 * r(); }
+    const spikes = [];
+    for (let k = 0; k < 5; k++) {
+      const i = Math.floor(r() * n);
+      y[i] = (k % 2 ? -1 : 1) * (10 + k);
+      spikes.push(i);
+    }
+    for (const buckets of [1, 7, 300, 1280]) {
+      const d = I.decimate(x, y, 0, n, buckets);
+      assert.ok(d.x.length <= 2 * buckets + 2 || d.x.length === n, `n=${n} b=${buckets} got ${d.x.length}`);
+      for (let q = 1; q < d.index.length; q++) assert.ok(d.index[q] > d.index[q - 1]);
+      for (let q = 0; q < d.index.length; q++) {
+        assert.equal(d.x[q], x[d.index[q]]);
+        assert.equal(d.y[q], y[d.index[q]]);
+      }
+      assert.equal(d.index[0], 0);
+      assert.equal(d.index[d.index.length - 1], n - 1);
+      let ymin = Infinity, ymax = -Infinity;
+      for (let i = 0; i < n; i++) { ymin = Math.min(ymin, y[i]); ymax = Math.max(ymax, y[i]); }
+      assert.equal(Math.min(...d.y), ymin);
+      assert.equal(Math.max(...d.y), ymax);
+      // with at least one bucket per spike gap, every spike survives
+      if (buckets >= 300 || n <= 2 * buckets + 2) {
+        for (const i of spikes) assert.ok(Array.prototype.indexOf.call(d.index, i) >= 0, `spike at ${i} lost (n=${n}, b=${buckets})`);
+      }
+    }
+  }
+});
+
+test("decimate honours the index window", () => {
+  const x = Float64Array.from({ length: 100 }, (_, i) => i), y = Float64Array.from({ length: 100 }, (_, i) => (i === 50 ? -5 : i === 10 ? 9 : 0));
+  const d = I.decimate(x, y, 20, 80, 4);
+  assert.equal(d.index[0], 20);
+  assert.equal(d.index[d.index.length - 1], 79);
+  assert.ok(Array.prototype.indexOf.call(d.index, 50) >= 0);
+  assert.ok(Array.prototype.indexOf.call(d.index, 10) < 0);
+  assert.equal(I.decimate(x, y, 5, 5, 4).x.length, 0);
+});
+
+test("joinSeries puts series on the union of their x with nulls and a scale", () => {
+  const out = I.joinSeries([{ x: [0, 1, 2], y: [10, 11, 12], scale: 2 }, { x: [0.5, 1, 3], y: [5, 6, 7] }, { x: [], y: [] }]);
+  assert.deepEqual(out[0], [0, 0.5, 1, 2, 3]);
+  assert.deepEqual(out[1], [20, null, 22, 24, null]);
+  assert.deepEqual(out[2], [null, 5, 6, null, 7]);
+  assert.deepEqual(out[3], [null, null, null, null, null]);
+});
+
+test("verdict: the paper's table, case 2 with the higher acceleration and the same pressure", () => {
+  // peak |A/V| and most negative P(0,t)/V of the paper's table items, roughly
+  const v = I.verdictSentences(["item 1", "item 2"], [0.0707, 0.2236], [-0.04517, -0.0465]);
+  assert.equal(v.summary.lowerAccel, 0);
+  assert.equal(v.summary.pressureNotLower, true); // -0.04517 <= 0.95 * -0.0465
+  assert.ok(Math.abs(v.summary.accelRatio - 0.2236 / 0.0707) < 1e-15);
+  assert.equal(v.sentences[0], "item 1 has the lower peak acceleration (0.316 × item 2's) and a most negative " +
+    "contrecoup pressure 0.971 × item 2's: lower acceleration did not buy a lower contrecoup pressure.");
+  assert.equal(v.sentences[1], "item 2 has 3.16 times the peak acceleration of item 1, but its most negative " +
+    "contrecoup pressure is more negative by only 2.9 percent.");
+});
+
+test("verdict: a padded head with lower acceleration and a much lower pressure", () => {
+  const v = I.verdictSentences(["padded", "bare"], [0.03, 0.07], [-0.02, -0.045]);
+  assert.equal(v.summary.lowerAccel, 0);
+  assert.equal(v.summary.pressureNotLower, false);
+  assert.ok(v.sentences[0].endsWith("0.444 × bare's."), v.sentences[0]);
+  assert.equal(v.sentences[1], "bare has 2.33 times the peak acceleration of padded, and its most negative contrecoup pressure is 2.25 times padded's.");
+  const w = I.verdictSentences(["a", "b"], [0.2, 0.1], [-0.05, -0.05]);
+  assert.equal(w.summary.lowerAccel, 1);
+  assert.ok(w.sentences[0].startsWith("b has the lower peak acceleration (0.5 × a's)"));
+});
+
+test("matchingPreset: relative tolerance 1e-9, prefers the current name", () => {
+  const P = { fig6: { mu: 0.5, K: 0.01, zeta: 0.5 }, table1: { mu: 0.5, K: 0.01, zeta: 0.5 }, fig4: { mu: 0.5, K: 0.01, zeta: 0.05 } };
+  assert.equal(I.matchingPreset(P, { mu: 0.5, K: 0.01, zeta: 0.5 }, ""), "fig6");
+  assert.equal(I.matchingPreset(P, { mu: 0.5, K: 0.01, zeta: 0.5 }, "table1"), "table1");
+  assert.equal(I.matchingPreset(P, { mu: 0.5 * (1 + 1e-12), K: 0.01, zeta: 0.05 }, "table1"), "fig4");
+  assert.equal(I.matchingPreset(P, { mu: 0.5 * (1 + 1e-6), K: 0.01, zeta: 0.05 }, ""), "");
+  const E = { table1: {} };
+  assert.equal(I.exactFor(P, E, { mu: 0.5, K: 0.01, zeta: 0.5 }), "table1");
+  assert.equal(I.exactFor(P, E, { mu: 0.5, K: 0.01, zeta: 0.05 }), "");
+  assert.equal(I.exactFor(P, {}, { mu: 0.5, K: 0.01, zeta: 0.5 }), "");
+});
+
+test("slider scales reach both ends exactly and never leave the range", () => {
+  for (const k of ["mu", "K", "zeta", "V"]) {
+    const sp = spec[k], sc = I.sliderScale(sp);
+    assert.equal(sc.toValue(0), sp.lo);
+    assert.equal(sc.toValue(sc.n), sp.hi);
+    assert.equal(sc.toPos(sp.lo), 0);
+    assert.equal(sc.toPos(sp.hi), sc.n);
+    let last = -Infinity;
+    for (let i = 0; i <= sc.n; i++) {
+      const v = sc.toValue(i);
+      assert.ok(v >= sp.lo && v <= sp.hi, `${k} at ${i}: ${v}`);
+      assert.ok(v >= last, `${k} not monotone at ${i}`);
+      assert.ok(Math.abs(sc.toPos(v) - i) <= 1, `${k}: ${i} -> ${v} -> ${sc.toPos(v)}`);
+      last = v;
+    }
+  }
+  assert.equal(I.sliderScale(spec.zeta).toValue(150), 1.5);
+  assert.equal(I.sliderScale(spec.V).toValue(25), 0.03);
+});
+
+test("checkValue names the parameter and the range", () => {
+  assert.equal(I.checkValue("mu", "0.2", spec.mu), 0.2);
+  assert.throws(() => I.checkValue("K", 2, spec.K), /K must lie between 0\.0001 and 1/);
+  assert.throws(() => I.checkValue("zeta", "x", spec.zeta), /zeta must be a number between 0 and 2/);
+  assert.throws(() => I.checkValue("V", NaN, spec.V), /V must be a finite number/);
+});
+
+test("interpolatedParams: geometric in mu and K, linear in zeta, ends included", () => {
+  const ps = I.interpolatedParams({ mu: 0.5, K: 0.01, zeta: 0.5 }, { mu: 5, K: 0.001, zeta: 1.5 }, 3);
+  assert.equal(ps.length, 3);
+  assert.ok(Math.abs(ps[1].mu - Math.sqrt(2.5)) < 1e-15);
+  assert.ok(Math.abs(ps[1].K - Math.sqrt(1e-5)) < 1e-17);
+  assert.equal(ps[1].zeta, 1.0);
+  assert.ok(Math.abs(ps[2].mu - 5) < 1e-14 && ps[0].zeta === 0.5);
+  assert.deepEqual(I.interpolatedParams({ mu: 1, K: 1, zeta: 0 }, { mu: 2, K: 1, zeta: 0 }, 1), []);
+});
+
+test("colour map: blue at -1, white-ish at 0, red at +1", () => {
+  const px = new Array(4);
+  I.colour(0, px, 0); assert.deepEqual(px, [5, 48, 97, 255]);
+  I.colour(0.5, px, 0); assert.deepEqual(px, [247, 247, 247, 255]);
+  I.colour(1, px, 0); assert.deepEqual(px, [103, 0, 31, 255]);
+});
