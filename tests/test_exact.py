@@ -249,7 +249,8 @@ def test_accuracy_contract_two_independent_builds(case):
     p = CONTRACT_CASES[case]
     a = solve_exact(p)
     b = solve_exact(p, dps=50)
-    assert a.error_estimate < 1e-14 and b.error_estimate < 1e-14
+    assert a.build_error < 1e-14 and b.build_error < 1e-14
+    assert a.error_estimate < 1e-12 and b.error_estimate < 1e-12
     assert a.t_contact == pytest.approx(b.t_contact, rel=1e-12)
     t = np.linspace(0, min(a.t_end, b.t_end), 2000)
     ea, eb = a.evaluate(t), b.evaluate(t)

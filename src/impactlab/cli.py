@@ -10,7 +10,12 @@
 
 All quantities are dimensionless (MODEL.md): time in units of l/c, P = pressure
 over B, a = u_tt; with V = 1 they read as P/V and A/V. Bad input prints one line
-on stderr and exits with status 2.
+on stderr and exits with status 2: a value out of its supported range, an
+option given twice or abbreviated, ``--dt`` with ``--method exact``, or a case
+beyond a method's work limit. Every method stops at the same default time limit,
+``impactlab.DEFAULT_T_MAX`` = 6000 (``--t-max`` changes it). The summary is
+always over the contact (up to the rebound); ``--allow-past-end`` only lets
+``--at`` times lie past it.
 """
 
 from __future__ import annotations
@@ -18,9 +23,10 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 
-from .params import Params
+from .params import DEFAULT_T_MAX, Params
 from .presets import PRESETS, REPORTED, preset
 
 METHODS = ("exact", "fd-paper", "fd-improved", "fd-hermite")
@@ -49,11 +55,18 @@ def _times(text: str) -> list[float]:
     return out
 
 
+def _plain(text: str) -> str:
+    """Help text without reStructuredText markup."""
+    return text.replace("``", "")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="impactlab", description=__doc__.split("\n\n")[0])
+    parser = _Parser(prog="impactlab", description=_plain(__doc__.split("\n\n")[0]),
+                     allow_abbrev=False)
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     sv = sub.add_parser(
         "solve",
+        allow_abbrev=False,
         help="solve one case",
         description="Solve the Liu & von Rosenberg (1973) model for one parameter set. "
         "Methods: exact (wave-by-wave exact solution, mpmath), fd-paper (the paper's "
@@ -69,23 +82,39 @@ def build_parser() -> argparse.ArgumentParser:
     src.add_argument("--V", type=float, default=1.0, help="velocity ratio v0/c, > 0 (default 1)")
     sv.add_argument("--method", default="exact", choices=METHODS, metavar="METHOD",
                     help="one of: " + ", ".join(METHODS) + " (default exact)")
-    sv.add_argument("--dt", type=float, default=0.01,
-                    help="time step of the fd methods; 1/(2 dt) must be a whole number "
-                    "(default 0.01)")
+    sv.add_argument("--dt", type=float, default=None,
+                    help="time step of the fd methods (not with --method exact); 1/(2 dt) "
+                    "must be a whole number (default 0.01)")
     sv.add_argument("--at", type=_times, default=[], metavar="T1,T2,...",
                     help="report u, v, a, P0 at these times (fd methods: step values on "
                     "the grid, cubic interpolation within the unit interval between steps)")
     sv.add_argument("--allow-past-end", action="store_true",
                     help="allow --at times after the end of contact (the equations continued "
-                    "as mathematics; the model no longer holds there)")
+                    "as mathematics; the model no longer holds there); the summary is still "
+                    "over the contact")
     sv.add_argument("--end", choices=("rebound", "wall_force"), default="rebound",
                     help="end of contact (exact method): rebound = u returns to 0 (the paper's), "
                     "wall_force = k u + d u_t falls to 0")
     sv.add_argument("--t-max", type=float, default=None,
-                    help="time limit; the contact is reported as not ended if it lasts longer")
+                    help=f"time limit (default {DEFAULT_T_MAX:g} for every method); the contact "
+                    "is reported as not ended if it lasts longer")
     sv.add_argument("--json", action="store_true", help="print one JSON object")
-    sub.add_parser("presets", help="list the paper's parameter sets")
+    sub.add_parser("presets", allow_abbrev=False, help="list the paper's parameter sets")
     return parser
+
+
+def _check_repeats(argv) -> None:
+    """Refuse an option given twice (argparse would silently keep the last)."""
+    seen = set()
+    for arg in argv:
+        if arg == "--":
+            break
+        if arg.startswith("--"):
+            name = arg.split("=", 1)[0]
+            if name in seen:
+                raise UsageError(f"{name} given more than once (give it once; --at takes "
+                                 f"T1,T2,...)")
+            seen.add(name)
 
 
 def _params(args) -> Params:
@@ -109,42 +138,50 @@ def _check_at(args, t_end: float, ended: bool) -> None:
 
 
 def solve(args) -> dict:
-    """Run ``impactlab solve`` and return the result as a JSON-ready dict."""
+    """Run ``impactlab solve`` and return the result as a JSON-ready dict.
+
+    The summary always comes from a solve that stops at the end of contact; with
+    ``--allow-past-end`` and --at times after it, a second solve continued past
+    the end supplies their values only.
+    """
     p = _params(args)
     t_last = max(args.at, default=0.0)
+    t_max = DEFAULT_T_MAX if args.t_max is None else args.t_max
     if args.method == "exact":
         from .exact import solve_exact
 
-        kw = {"end": args.end}
-        if args.allow_past_end:
-            kw["stop_at_end"] = False
-            kw["t_max"] = max(args.t_max or 0.0, t_last + 1.0)
-        elif args.t_max is not None:
-            kw["t_max"] = args.t_max
-        sol = solve_exact(p, **kw)
-        _check_at(args, sol.t_end, sol.contact_ended)
-        values = sol.evaluate(args.at) if args.at else None
+        if args.dt is not None:
+            raise UsageError("--dt is for the fd methods; --method exact chooses its own "
+                             "pieces (drop --dt)")
+        sol = solve_exact(p, end=args.end, t_max=t_max)
         summary = sol.summary()
+        late = args.allow_past_end and sol.contact_ended and t_last > sol.t_end
+        if not late:
+            _check_at(args, sol.t_end, sol.contact_ended)
+        else:
+            sol = solve_exact(p, end=args.end, t_max=max(t_last, sol.t_end), stop_at_end=False)
+        values = sol.evaluate(args.at) if args.at else None
     else:
         from .fd import solve_fd
 
         if args.end != "rebound":
             raise UsageError("--end wall_force is only available with --method exact")
-        kw = {"method": args.method, "dt": args.dt}
-        if args.allow_past_end and args.at:
-            kw["t_end"] = t_last
-        elif args.t_max is not None:
-            kw["max_time"] = args.t_max
-        sol = solve_fd(p, **kw)
-        if not args.allow_past_end:
-            _check_at(args, sol.t_stop, sol.contact_ended)
-        values = sol.at(args.at, allow_past_end=args.allow_past_end) if args.at else None
+        dt = 0.01 if args.dt is None else args.dt
+        sol = solve_fd(p, method=args.method, dt=dt, max_time=t_max)
         summary = sol.summary()
+        late = args.allow_past_end and sol.contact_ended and t_last > sol.t_stop
+        if not late:
+            _check_at(args, sol.t_stop, sol.contact_ended)
+            values = sol.at(args.at) if args.at else None
+        else:
+            sol = solve_fd(p, method=args.method, dt=dt, t_end=t_last)
+            values = sol.at(args.at, allow_past_end=True)
     out = {
         "params": p.as_dict(),
         "method": args.method,
         "contact_duration": summary["contact_duration"],
         "contact_ended": summary["contact_ended"],
+        "t_max": t_max,
         "p0_min": summary["p0_min"],
         "t_p0_min": summary["t_p0_min"],
         "accel_peak": summary["accel_peak"],
@@ -152,7 +189,7 @@ def solve(args) -> dict:
         "at": [],
     }
     if args.method != "exact":
-        out["dt"] = args.dt
+        out["dt"] = dt
     if values is not None:
         for i, tt in enumerate(args.at):
             out["at"].append({"t": tt, **{k: float(values[k][i]) for k in ("u", "v", "a", "P0")}})
@@ -168,7 +205,8 @@ def _table(out: dict) -> str:
     if out["contact_ended"]:
         lines.append(f"  contact duration        {out['contact_duration']:.10g}  (time unit l/c)")
     else:
-        lines.append("  contact duration        did not end within the time limit (see --t-max)")
+        lines.append(f"  contact duration        did not end by t = {out['t_max']:g} (the time "
+                     "limit, see --t-max)")
     lines.append(f"  most negative P(0,t)    {out['p0_min']:.6g}  at t = {out['t_p0_min']:.6g}")
     lines.append(f"  peak |u_tt|             {out['accel_peak']:.6g}  at t = "
                  f"{out['t_accel_peak']:.6g}")
@@ -190,24 +228,30 @@ def _presets_text() -> str:
 
 def main(argv=None) -> int:
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
+        _check_repeats(argv)
         args = parser.parse_args(argv)
         if args.command is None:
             raise UsageError("give a command: solve or presets (see impactlab --help)")
         if args.command == "presets":
-            print(_presets_text())
-            return 0
-        out = solve(args)
+            text = _presets_text()
+        else:
+            out = solve(args)
+            text = json.dumps(out, indent=2) if args.json else _table(out)
     except (UsageError, ValueError) as exc:
         print(f"impactlab: error: {exc}", file=sys.stderr)
         return 2
-    if args.json:
-        print(json.dumps(out, indent=2))
-    else:
-        print(_table(out))
-    if not out["contact_ended"]:
-        print("impactlab: note: the contact did not end within the time limit; "
-              "values are reported up to it", file=sys.stderr)
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # e.g. piped into head: end quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+    if args.command == "solve" and not out["contact_ended"]:
+        print(f"impactlab: note: the contact did not end by t = {out['t_max']:g}; values are "
+              "reported up to it", file=sys.stderr)
     return 0
 
 

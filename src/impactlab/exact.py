@@ -50,21 +50,54 @@ Accuracy contract
 -----------------
 Every quantity (u, u_t, u_tt, P(0,t), P(x,t)) is returned with at least 12
 correct significant digits relative to the largest magnitude that quantity
-reaches during the contact, for any parameters accepted by
-:class:`~impactlab.params.Params`, including parameters at or near a double
-root of :math:`E_+`, whatever the number of traversals. The series are built in
-mpmath at a working precision ``dps`` with truncation below :math:`10^{-dps}`,
-and then built again at ``dps + 15`` digits with 10 more terms; the largest
-difference between the two at the piece ends (relative to each quantity's
-scale) is the error estimate. If it exceeds :math:`10^{-14}` the precision is
-raised and the check repeated. The float64 coefficients kept for fast
-evaluation come from the more precise build; their evaluation adds an error of
-a few units of :math:`10^{-16}` of the scale.
+reaches during the contact (up to ``t_end``), including parameters at or near a
+double root of :math:`E_+`, whatever the number of traversals, *whenever a
+solution is returned*: ``error_estimate`` is checked against
+:math:`10^{-12}` and a ``ValueError`` is raised instead of a solution that
+could not keep the contract. The estimate has two parts:
+
+* ``build_error``: the series are built in mpmath at a working precision
+  ``dps`` with truncation below :math:`10^{-dps}`, and then built again at
+  ``dps + 15`` digits with 10 more terms; the largest difference between the
+  two at the piece ends (relative to each quantity's scale). If it exceeds
+  :math:`10^{-14}` the precision is raised (at most to ``dps = 100``) and the
+  check repeated.
+* ``float_error``: the float64 evaluation. The coefficients kept come from the
+  more precise build, each rounded once (P0 = v - G is subtracted before
+  rounding); evaluating a piece's series by Horner's rule then errs by about
+  eps times the sum of its |coefficients|, which is largest for u_tt and
+  P(0,t) (up to about 1e-13 of scale for mu = 10 in the slider box). At the
+  piece ends, where the high-precision u, u_t, g are known, the measured error
+  counts too.
+
+Inside the slider box (0.05 <= mu <= 10, 1e-4 <= K <= 1, 0 <= zeta <= 2) the
+estimate stays below 2e-13 (``benchmarks/bench_limits.py``); the contract holds
+there and wherever the build does not refuse.
+
+Work and memory
+---------------
+Only what evaluation needs is kept: the float64 coefficients of every piece
+(u, u_t, g, P(0,t); u_tt from u_t), the pieces' end values for the comparison
+of the two builds (freed afterwards), and the high-precision series of the
+piece where the contact ends. While building, only the previous traversal's
+high-precision series of g (the forcing of the next traversal) is held. The
+high-precision series of any other piece (:meth:`ExactSolution.evaluate_mp`,
+:meth:`ExactSolution.P_mp`) is rebuilt on demand by replaying the build up to
+it. The number of pieces grows with the number of traversals and with mu (the
+arrival ringing, see :func:`impactlab.fd.hermite_mesh`); a build is limited
+to :data:`MAX_PIECES` pieces (about 10 s and 300 MB on the development
+machine). The work is estimated before building (the rebound time from a
+coarse ``fd-improved`` solve, and the pieces per traversal) and checked while
+building; a case beyond the limit raises :class:`WorkLimitError` (a
+``ValueError``) at once, with the advice to use ``fd-hermite``. In the slider
+box that happens only for the longest contacts (for example mu = 0.05,
+K = 1e-4, zeta = 2, which rebounds at t = 32,760, past the time limit).
 """
 
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -72,14 +105,24 @@ import gmpy2
 import mpmath
 import numpy as np
 
-from .params import Params, check_real
+from .params import DEFAULT_T_MAX, Params, check_real
 
-__all__ = ["ExactSolution", "Extremum", "ContactNotEndedError", "solve_exact", "QUANTITIES"]
+__all__ = ["ExactSolution", "Extremum", "ContactNotEndedError", "WorkLimitError", "solve_exact",
+           "QUANTITIES", "MAX_PIECES", "DPS_RANGE"]
 
 QUANTITIES = ("u", "v", "a", "P0", "g")
 _CONTRACT_DIGITS = 12
 _VERIFY_TOL = 1e-14
 _RHO_H = 2.0
+#: The work limit of the exact method: at most this many series pieces per build.
+#: A build costs about 0.2 ms and 6 kB per piece on the development machine
+#: (both builds, float64 coefficients kept), so the limit bounds a solve by about
+#: 10 s and 300 MB (``benchmarks/bench_limits.py``). Beyond it use ``fd-hermite``.
+MAX_PIECES = 40_000
+#: Supported working precisions (decimal digits).
+DPS_RANGE = (15, 100)
+#: Factor of eps * sum|c_k| in the float64 evaluation error estimate.
+FLOAT_FACTOR = 1.0
 
 
 class ContactNotEndedError(RuntimeError):
@@ -114,18 +157,11 @@ def _n_terms(rho_h: float, dps: int) -> int:
 
 
 def default_t_max(params: Params) -> float:
-    """A time limit comfortably past the expected end of contact.
-
-    The rigid-body contact duration (eq. 15) when it exists; the paper notes the
-    fluid shortens it for alpha > 1/2 and changes it little below. Without a
-    rigid-body rebound (alpha >= 1) a few decay times of the slow mode.
-    """
-    om, al = params.omega, params.alpha
-    if al < 1.0:
-        tc = math.pi / (om * math.sqrt(1.0 - al * al))
-        return 1.5 * tc + 20.0
-    slow = om * (al - math.sqrt(al * al - 1.0))  # slow decay rate of the rigid body
-    return min(max(10.0 / slow, 50.0), 20000.0)
+    """The default time limit, :data:`impactlab.DEFAULT_T_MAX` for every parameter set
+    (the rule is in :mod:`impactlab.params`); ``params`` is accepted for the interface."""
+    if not isinstance(params, Params):
+        raise ValueError(f"params must be an impactlab.Params, got {type(params).__name__}")
+    return DEFAULT_T_MAX
 
 
 def _halves(c: list) -> tuple[list, list]:
@@ -140,6 +176,10 @@ def _halves(c: list) -> tuple[list, list]:
     return left, right
 
 
+class WorkLimitError(ValueError):
+    """The exact method would need more series pieces than :data:`MAX_PIECES`."""
+
+
 class _Build:
     """One high-precision build of the piecewise Taylor series.
 
@@ -152,17 +192,33 @@ class _Build:
     piece is halved. The recurrence runs in gmpy2 (MPFR) numbers, the
     arithmetic mpmath itself uses underneath, at ``dps`` decimal digits.
 
-    Each piece keeps the scaled series (in z = (t - t0)/w on [0, 1]) of u,
-    v = u_t, g and of its forcing G = g(t - 1); a = dv/dt and P0 = v - G follow.
+    Memory: only the previous traversal's series of g (the forcing of the next)
+    is held in high precision while building. Each piece keeps its end values
+    (u, v, g) in high precision (for the comparison of two builds) and, with
+    ``keep_float``, the float64 series (in z = (t - t0)/w on [0, 1]) of u,
+    v = u_t, g and P0 = v - G (G = g(t - 1) the forcing, subtracted before
+    rounding); a = dv/dt follows.
+    The high-precision series of a piece is kept only for the piece where the
+    contact ends and for the pieces listed in ``keep_mp`` (a replay then stops
+    after the last of them).
+
+    Work: at most ``max_pieces`` pieces; the build raises :class:`WorkLimitError`
+    as soon as the pieces built so far, plus the current traversal's count for
+    each traversal still to go up to ``t_work``, exceed it.
     """
 
     MAX_HALVINGS = 30
 
     def __init__(self, params: Params, J: int, N: int, dps: int, t_max: float, end: str,
-                 stop: bool, replay: list | None = None):
+                 stop: bool, replay: list | None = None, keep_float: bool = False,
+                 keep_mp=(), max_pieces: int | None = None, t_work: float | None = None):
         self.J, self.N, self.dps, self.end = J, N, dps, end
         self.bits = int(dps * 3.3219280948873626) + 8
-        self.cuts, self.pieces, self.t0, self.widths, self.ends = [], [], [], [], []
+        self.cuts, self.t0, self.widths, self.ends = [], [], [], []
+        self.rows = {q: array("d") for q in ("u", "v", "g", "P0")} if keep_float else None
+        self.mp = {}
+        keep_mp = set(keep_mp)
+        last_mp = max(keep_mp) if keep_mp else None
         self.t_cross = None
         with gmpy2.context(precision=self.bits):
             mpfr = gmpy2.mpfr
@@ -178,6 +234,7 @@ class _Build:
             g_prev = [[V] + [mpfr(0)] * (N - 1) for _ in cut]
             u0, v0 = mpfr(0), V
             n_max = int(math.ceil(t_max)) if replay is None else len(replay)
+            n_work = n_max if t_work is None else min(n_max, int(math.ceil(t_work)))
             for n in range(n_max):
                 work = list(zip(cut, g_prev, strict=True))[::-1]
                 target = None if replay is None else replay[n][::-1]
@@ -190,25 +247,43 @@ class _Build:
                         res = self._piece(w, G, u0, v0, check=target is None)
                     if res is None:
                         if w < H / 2**self.MAX_HALVINGS:
-                            raise RuntimeError("exact series did not converge")
+                            raise ValueError("exact series did not converge (a piece was "
+                                             "halved 30 times); use the fd-hermite method")
                         gl, gr = _halves(G)
                         work += [((off + w / 2, w / 2), gr), ((off, w / 2), gl)]
                         continue
                     if target is not None:
                         target.pop()
+                    p = len(self.t0)
                     u0, v0 = gmpy2.fsum(res["u"]), gmpy2.fsum(res["v"])
-                    self.pieces.append(res)
                     self.t0.append(n + off)
                     self.widths.append(w)
                     self.ends.append((u0, v0, gmpy2.fsum(res["g"])))
+                    if keep_float:
+                        for q in ("u", "v", "g"):
+                            self.rows[q].extend(map(float, res[q]))
+                        # P0 = v - G: subtracted in high precision, then rounded
+                        self.rows["P0"].extend(float(x - y)
+                                               for x, y in zip(res["v"], G, strict=True))
+                    if p in keep_mp:
+                        self.mp[p] = res
                     cut.append((off, w))
                     g_prev.append(res["g"])
                     if self.t_cross is None:
-                        self._check_end(len(self.pieces) - 1, u0)
-                        if self.t_cross is not None and stop and replay is None:
-                            self.cuts.append(cut)
-                            return
+                        self._check_end(p, res)
+                        if self.t_cross is not None:
+                            self.mp[p] = res
+                            if stop and replay is None:
+                                self.cuts.append(cut)
+                                return
+                    if last_mp is not None and p >= last_mp:
+                        return
+                    if max_pieces is not None and len(self.t0) > max_pieces:
+                        raise WorkLimitError(n + off)
                 self.cuts.append(cut)
+                if max_pieces is not None and n + 1 < n_work:
+                    if len(self.t0) + len(cut) * (n_work - n - 1) > max_pieces:
+                        raise WorkLimitError(n + 1)
 
     def _factors(self, w):
         f = self._fac.get(w)
@@ -246,11 +321,10 @@ class _Build:
                 return None
         return {"u": C, "v": D, "g": g, "G": G}
 
-    def _check_end(self, p, u_end):
+    def _check_end(self, p, piece):
         """Look for the end of contact (first sign change of u, or of the wall force)
         inside piece p. A piece whose end function f has f(0) > sum_k>=1 |f_k| cannot
         reach zero; otherwise the real roots of its series on (0, 1] are examined."""
-        piece = self.pieces[p]
         cu = np.array([float(c) for c in piece["u"]])
         if self.end == "wall_force":
             cv = np.array([float(c) for c in piece["v"]])
@@ -278,37 +352,32 @@ class _Build:
     @cached_property
     def coef(self) -> dict:
         """float64 coefficient arrays (pieces x terms) of u, v, a, P0 and g."""
-        c = {q: np.array([[float(x) for x in pc[q]] for pc in self.pieces])
-             for q in ("u", "v", "g", "G")}
+        c = {q: np.frombuffer(rows, dtype=float).reshape(-1, self.N).copy()
+             for q, rows in self.rows.items()}
+        self.rows = None  # the lists are no longer needed
         w = np.asarray(self.widths)[:, None]
         k = np.arange(1, self.N)
         a = np.zeros_like(c["v"])
         a[:, :-1] = c["v"][:, 1:] * k / w
-        return {"u": c["u"], "v": c["v"], "a": a, "P0": c["v"] - c["G"], "g": c["g"]}
+        return {"u": c["u"], "v": c["v"], "a": a, "P0": c["P0"], "g": c["g"]}
 
-    def mp_series(self, p, q):
-        """Piece p's series of q (u, v, a, P0, g; 'd'+q for the z-derivative) as mpf."""
-        pc = self.pieces[p]
-        with gmpy2.context(precision=self.bits):
-            deriv = q.startswith("d")
-            q = q[1:] if deriv else q
-            if q == "a":
-                w = gmpy2.mpfr(self.widths[p])
-                c = [(k + 1) * x / w for k, x in enumerate(pc["v"][1:])]
-            elif q == "P0":
-                c = [x - y for x, y in zip(pc["v"], pc["G"], strict=True)]
-            else:
-                c = pc[q]
-            if deriv:
-                c = [(k + 1) * x for k, x in enumerate(c[1:])]
-            return [_to_mp(x) for x in c]
 
-    def values(self, q, t):
-        """Quantity q at float times t (0 <= t <= built end), by float Horner."""
-        t0 = np.asarray(self.t0)
-        idx = np.clip(np.searchsorted(t0, t, side="right") - 1, 0, len(t0) - 1)
-        z = (t - t0[idx]) / np.asarray(self.widths)[idx]
-        return _horner(self.coef[q], idx, z)
+def _mp_series(pc: dict, width: float, bits: int, q: str) -> list:
+    """A piece's series of q (u, v, a, P0, g; 'd'+q for the z-derivative) as mpf,
+    from its high-precision series ``pc`` (a :class:`_Build` piece)."""
+    with gmpy2.context(precision=bits):
+        deriv = q.startswith("d")
+        q = q[1:] if deriv else q
+        if q == "a":
+            w = gmpy2.mpfr(width)
+            c = [(k + 1) * x / w for k, x in enumerate(pc["v"][1:])]
+        elif q == "P0":
+            c = [x - y for x, y in zip(pc["v"], pc["G"], strict=True)]
+        else:
+            c = pc[q]
+        if deriv:
+            c = [(k + 1) * x for k, x in enumerate(c[1:])]
+        return [_to_mp(x) for x in c]
 
 
 def _horner(c, idx, z):
@@ -328,11 +397,12 @@ class ExactSolution:
 
     Parameters
     ----------
-    params : Params
-        The dimensionless parameter set.
+    params : Params or str
+        The dimensionless parameter set, or a preset name (``"fig4"``).
     t_max : float, optional
-        Time limit. Default :func:`default_t_max`. If the contact has not ended
-        by then, ``contact_ended`` is False and ``t_end = t_max``.
+        Time limit, ``0 < t_max <= 1e5``. Default :data:`impactlab.DEFAULT_T_MAX`
+        (6000, the same for every method). If the contact has not ended by
+        then, ``contact_ended`` is False and ``t_end = t_max``.
     end : {"rebound", "wall_force"}
         The end-of-contact criterion: ``"rebound"`` (the paper's: u returns to
         0) or ``"wall_force"`` (k u + d u_t, i.e. Omega^2 u + 2 zeta Omega u_t,
@@ -341,43 +411,108 @@ class ExactSolution:
         Stop building at the end of contact (default). With False the solution
         is continued (as mathematics, not physics) to ``t_max``.
     dps : int, optional
-        Starting working precision in decimal digits (default 20); raised
-        automatically until the accuracy contract is verified.
+        Starting working precision in decimal digits, an integer
+        ``15 <= dps <= 100`` (default 20); raised automatically (up to 100)
+        until the build is verified.
 
     Notes
     -----
     See the module docstring for the method and the accuracy contract.
-    ``error_estimate`` is the measured disagreement between two builds at
-    different precision, relative to each quantity's largest magnitude.
+    ``error_estimate`` is the larger of ``build_error``, the measured
+    disagreement between two builds at different precision, and
+    ``float_error``, the estimated error of the float64 evaluation, both
+    relative to each quantity's largest magnitude (module docstring). The
+    extremes (``p0_min``, ``accel_peak``, ``summary()``) are over the contact,
+    also when it is continued past its end.
+
+    Raises
+    ------
+    ValueError
+        For a bad option; :class:`WorkLimitError` (a ValueError) when the case
+        needs more than :data:`MAX_PIECES` series pieces; a ValueError when the
+        contract cannot be verified.
     """
 
     def __init__(self, params: Params, *, t_max=None, end="rebound", stop_at_end=True, dps=None):
+        if isinstance(params, str):
+            from .presets import preset
+
+            params = preset(params)
         if not isinstance(params, Params):
-            raise ValueError(f"params must be an impactlab.Params, got {type(params).__name__}")
+            raise ValueError("params must be an impactlab.Params or a preset name, got "
+                             f"{type(params).__name__}")
         if end not in ("rebound", "wall_force"):
             raise ValueError(f"end must be 'rebound' or 'wall_force', got {end!r}")
+        if stop_at_end not in (True, False):
+            raise ValueError(f"stop_at_end must be True or False, got {stop_at_end!r}")
         if t_max is None:
             t_max = default_t_max(params)
         t_max = check_real("t_max", t_max, low=0.0, high=1e5, allowed="0 < t_max <= 1e5")
-        dps = 20 if dps is None else int(check_real("dps", dps, low=14, allowed="dps >= 15"))
+        allowed = f"an integer, {DPS_RANGE[0]} <= dps <= {DPS_RANGE[1]}"
+        if dps is None:
+            dps = 20
+        else:
+            x = check_real("dps", dps, low=DPS_RANGE[0], low_open=False, high=DPS_RANGE[1],
+                           allowed=allowed)
+            if x != int(x):
+                raise ValueError(f"dps must be {allowed}, got {dps!r}")
+            dps = int(x)
         self.params, self.end, self.t_max = params, end, t_max
         rho = _rho(params)
         J = max(1, math.ceil(rho / _RHO_H))
+        t_work = t_max
+        if stop_at_end:
+            from .fd.solve import estimate_end
+
+            t_est = estimate_end(params, t_max)
+            if t_est is not None:
+                t_work = min(t_max, 1.2 * t_est + 2.0)
+        if J * math.ceil(t_work) > MAX_PIECES:
+            raise self._work_error(J * math.ceil(t_work), t_work, None)
         while True:
             N = _n_terms(rho / J, dps)
-            lo = _Build(params, J, N, dps, t_max, end, stop_at_end)
-            hi = _Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts)
+            try:
+                lo = _Build(params, J, N, dps, t_max, end, stop_at_end,
+                            max_pieces=MAX_PIECES, t_work=t_work)
+            except WorkLimitError as exc:
+                raise self._work_error(None, t_work, float(exc.args[0])) from None
+            hi = _Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts,
+                        keep_float=True)
             err = self._compare(lo, hi)
-            if err <= _VERIFY_TOL or dps > 200:
+            if err <= _VERIFY_TOL or dps + 15 > DPS_RANGE[1]:
                 break
             dps += 15
         if err > _VERIFY_TOL:
-            raise RuntimeError(f"exact solution did not verify: error estimate {err:.2e}")
-        self.error_estimate = err
+            raise ValueError(f"exact solution did not verify at dps = {dps} (the most is "
+                             f"{DPS_RANGE[1]}): error estimate {err:.2e}; use the fd-hermite "
+                             f"method")
+        self.build_error = err
         self.dps = hi.dps
         self._build = hi
+        self._replay = (params, J, hi.N, hi.dps, t_max, end, stop_at_end, lo.cuts)
+        self._mp_cache = {}
+        del lo
         self.J, self.N = J, hi.N
         self._finish(hi, stop_at_end)
+        self.float_error = self._float_error()
+        self.error_estimate = max(self.build_error, self.float_error)
+        if self.error_estimate > 10.0 ** -_CONTRACT_DIGITS:
+            raise ValueError(
+                f"exact solution: the error estimate {self.error_estimate:.1e} exceeds "
+                f"1e-{_CONTRACT_DIGITS} of scale, so the {_CONTRACT_DIGITS}-digit contract would "
+                f"not hold for mu={params.mu:g}, K={params.K:g}, zeta={params.zeta:g}; use the "
+                f"fd-hermite method"
+            )
+
+    def _work_error(self, needed, t_work, t_reached) -> WorkLimitError:
+        p = self.params
+        what = (f"about {needed:,} series pieces" if needed is not None
+                else f"more than {MAX_PIECES:,} series pieces (reached by t = {t_reached:.6g})")
+        return WorkLimitError(
+            f"exact method: mu={p.mu:g}, K={p.K:g}, zeta={p.zeta:g} need {what} to reach "
+            f"t = {t_work:.6g}; its work limit is {MAX_PIECES:,} pieces (about 10 s, 300 MB): "
+            f"use the fd-hermite method, or a shorter time limit"
+        )
 
     @staticmethod
     def _compare(lo: _Build, hi: _Build) -> float:
@@ -393,6 +528,37 @@ class ExactSolution:
                 diff = max(abs(e[i] - c) for e, c in zip(lo.ends, y, strict=True))
                 err = max(err, float(diff / scale))
         return err
+
+    def _float_error(self) -> float:
+        """Estimated error of the float64 evaluation, relative to each quantity's scale.
+
+        Per quantity and piece, ``FLOAT_FACTOR * eps * sum_k |c_k|``: the rounding of
+        the coefficients to float64 (at most eps/2 each) and the roundings of
+        Horner's rule on z in [0, 1], whose sum is bounded by the same sum of
+        |c_k| times a factor that grows with the number of terms
+        (``tests/test_exact.py`` checks the estimate against mpmath evaluations).
+        The scale is the largest |value| at a piece start. At the piece ends, where
+        the high-precision values are known, the measured error of u, v and g is
+        taken too if larger.
+        """
+        eps = np.finfo(float).eps
+        err = 0.0
+        last = int(np.searchsorted(self._t0, self.t_end, side="right"))
+        ends = self._build.ends
+        for q, c in self._coef.items():
+            c = c[:last]
+            scale = np.max(np.abs(c[:, 0]))
+            if q in ("u", "v", "g"):
+                i = ("u", "v", "g").index(q)
+                exact_end = np.array([float(e[i]) for e in ends[:last]])
+                scale = max(scale, np.max(np.abs(exact_end)))
+                measured = np.max(np.abs(_horner(c, np.arange(last), np.ones(last)) - exact_end))
+                err = max(err, measured / scale)
+            if scale > 0:
+                err = max(err, FLOAT_FACTOR * eps * float(np.max(np.sum(np.abs(c), axis=1)))
+                          / scale)
+        self._build.ends = None  # not needed any more
+        return float(err)
 
     def _finish(self, b: _Build, stop_at_end: bool):
         self._t0 = np.array(b.t0)
@@ -414,18 +580,32 @@ class ExactSolution:
         else:
             self.t_end = min(t_built, self.t_max)
 
+    def _series_mp(self, pieces) -> dict:
+        """The high-precision series of the given pieces: kept (the piece where the
+        contact ends), cached, or rebuilt by replaying the build up to the last one."""
+        want = [p for p in pieces if p not in self._build.mp and p not in self._mp_cache]
+        if want:
+            params, J, N, dps, t_max, end, stop, cuts = self._replay
+            b = _Build(params, J, N, dps, t_max, end, stop, replay=cuts, keep_mp=want)
+            if len(self._mp_cache) > 64:
+                self._mp_cache.clear()
+            self._mp_cache.update(b.mp)
+        return {p: self._build.mp.get(p) or self._mp_cache[p] for p in pieces}
+
     def _mp_function(self, p, q):
         """Piece p's series of q (or 'wall', the wall force) as an mpmath function of z."""
+        pc = self._series_mp([p])[p]
+        bits, w = self._build.bits, float(self._w[p])
         if q == "wall":
             om2, wc = (mpmath.mpf(x) for x in self._build.wall)
-            cu = self._build.mp_series(p, "u")[::-1]
-            cv = self._build.mp_series(p, "v")[::-1]
+            cu = _mp_series(pc, w, bits, "u")[::-1]
+            cv = _mp_series(pc, w, bits, "v")[::-1]
 
             def f(z):
                 return om2 * mpmath.polyval(cu, z) + wc * mpmath.polyval(cv, z)
 
             return f
-        c = self._build.mp_series(p, q)[::-1]
+        c = _mp_series(pc, w, bits, q)[::-1]
 
         def f(z):
             return mpmath.polyval(c, z)
@@ -498,14 +678,20 @@ class ExactSolution:
         return {"t": t_arr, **{q: self._eval(q, idx, z) for q in ("u", "v", "a", "P0")}}
 
     def evaluate_mp(self, t, quantity="P0"):
-        """One quantity at one time, in mpmath at the solution's working precision."""
+        """One quantity at one time, in mpmath at the solution's working precision.
+
+        Only the float64 series are kept after the build; the high-precision
+        series of the piece containing t is rebuilt (by replaying the build up
+        to it, at most one build's time) and cached.
+        """
         if quantity not in QUANTITIES:
             raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
         _, idx, _ = self._locate(float(t))
         p = int(idx)
+        f = self._mp_function(p, quantity)
         with mpmath.workdps(self.dps):
             z = (mpmath.mpf(t) - mpmath.mpf(self._t0[p])) / mpmath.mpf(self._w[p])
-            return self._mp_function(p, quantity)(z)
+            return f(z)
 
     def P_mp(self, x, t):
         """The field P(x,t) = [g(t-x) - g(t-1+x)]/2 at one point, in mpmath."""
@@ -513,6 +699,9 @@ class ExactSolution:
         self._locate(float(t))
         with mpmath.workdps(self.dps):
             x, t = mpmath.mpf(x), mpmath.mpf(t)
+            taus = [tau for tau in (t - x, t - 1 + x) if tau >= 0]
+            if taus:  # rebuild both pieces in one replay
+                self._series_mp([int(self._locate(float(tau))[1]) for tau in taus])
 
             def g(tau):
                 return mpmath.mpf(self.params.V) if tau < 0 else self.evaluate_mp(tau, "g")
@@ -591,29 +780,41 @@ class ExactSolution:
         return t[keep], dvals[rows, cols][keep] > 0, piece[keep]
 
     def _extremum(self, q, sign):
-        """Extremum of sign*q over [0, t_end].
+        """Extremum of sign*q over the contact: [0, t_contact] if it ended (also when
+        the solution is continued past it, ``stop_at_end=False``), else [0, t_end].
 
         Candidates: t = 0, t_end, every piece end (the kinks at t = n are piece
         ends) and every critical point (:meth:`critical_points`); an interior
-        winner is polished with mpmath.findroot on its series at the working
-        precision.
+        winner is polished by Newton steps on its float64 series (the value at an
+        extremum is insensitive to the time to first order, so the float series,
+        within :attr:`error_estimate` of scale, give it to the contract).
         """
-        last = int(np.searchsorted(self._t0, self.t_end, side="right")) - 1
-        t_crit, _, piece = self.critical_points(q)
-        ts = np.concatenate([[0.0, self.t_end], self._t0[1 : last + 1], t_crit])
-        ts = ts[(ts >= 0.0) & (ts <= self.t_end)]
+        t_hi = self.t_contact if self.contact_ended else self.t_end
+        last = int(np.searchsorted(self._t0, t_hi, side="right")) - 1
+        t_crit, _, piece = self.critical_points(q, 0.0, t_hi)
+        ts = np.concatenate([[0.0, t_hi], self._t0[1 : last + 1], t_crit])
+        ts = ts[(ts >= 0.0) & (ts <= t_hi)]
         vals = self._quantity(q, ts)
         i = int(np.argmax(sign * vals))
         t_best = float(ts[i])
         j = np.nonzero(t_crit == t_best)[0]
-        if j.size:  # an interior critical point: polish it in mpmath
+        if j.size:  # an interior critical point: polish it by Newton on the float series
             p = int(piece[j[0]])
-            with mpmath.workdps(self.dps):
-                f = self._mp_function(p, "d" + q)
-                z0 = (t_best - self._t0[p]) / self._w[p]
-                z = mpmath.findroot(f, mpmath.mpf(z0))
-                t_best = float(mpmath.mpf(self._t0[p]) + z * mpmath.mpf(self._w[p]))
-            return Extremum(t_best, float(self.evaluate_mp(t_best, q)))
+            c = self._coef[q][p]
+            dc = np.arange(1, c.size) * c[1:]
+            ddc = np.arange(1, dc.size) * dc[1:]
+            z = (t_best - self._t0[p]) / self._w[p]
+            for _ in range(3):
+                d2 = np.polynomial.polynomial.polyval(z, ddc)
+                if d2 == 0:
+                    break
+                z_new = z - np.polynomial.polynomial.polyval(z, dc) / d2
+                if not 0.0 <= z_new <= 1.0:
+                    break
+                z = z_new
+            value = float(np.polynomial.polynomial.polyval(z, c))
+            if sign * value >= sign * vals[i]:
+                return Extremum(float(self._t0[p] + z * self._w[p]), value)
         return Extremum(t_best, float(vals[i]))
 
     @cached_property
