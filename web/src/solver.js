@@ -127,6 +127,86 @@
     return M;
   }
 
+  // ------------------------------------------------------------------ fused multiply-add
+  // numpy's small matrix products (OpenBLAS dgemm) accumulate each entry as a chain of
+  // fused multiply-adds, acc = fma(a_ik, b_kj, acc), k = 0, 1, ...; JavaScript has no
+  // fma, so it is emulated exactly (correctly rounded): a*b = uh + ul exactly (Dekker's
+  // product with Veltkamp's split), c + uh = th + tl exactly (Knuth's TwoSum), and
+  // fma = RN(th + RO(tl + ul)) with RO rounding to odd (Boldo & Melquiond, "Emulation of
+  // FMA and correctly rounded sums: proved algorithms using rounding to odd", IEEE Trans.
+  // Computers 57, 2008). Valid without overflow or underflow, as here.
+  var f64 = new Float64Array(1),
+    u32 = new Uint32Array(f64.buffer);
+  var LO = (function () {
+    f64[0] = 1.0; // 0x3FF00000 00000000: the low word is the zero one
+    return u32[0] === 0 ? 0 : 1;
+  })();
+  var HI = 1 - LO;
+
+  // x + y rounded to odd: RN(x + y) if exact, else the odd one of the two neighbours.
+  function roundOddSum(x, y) {
+    var s = x + y,
+      bb = s - x,
+      e = x - (s - bb) + (y - bb);
+    if (e === 0) return s;
+    f64[0] = s;
+    var lo = u32[LO],
+      hi = u32[HI];
+    if ((lo & 1) === 1) return s;
+    if (s > 0 === e > 0) {
+      lo = (lo + 1) >>> 0; // one ulp away from zero
+      if (lo === 0) hi = (hi + 1) >>> 0;
+    } else {
+      if (lo === 0) hi = (hi - 1) >>> 0; // one ulp toward zero
+      lo = (lo - 1) >>> 0;
+    }
+    u32[LO] = lo;
+    u32[HI] = hi;
+    return f64[0];
+  }
+
+  /** Correctly rounded a*b + c. */
+  function fma(a, b, c) {
+    var uh = a * b;
+    var t = 134217729 * a,
+      ah = t - (t - a),
+      al = a - ah;
+    t = 134217729 * b;
+    var bh = t - (t - b),
+      bl = b - bh;
+    var ul = ah * bh - uh + ah * bl + al * bh + al * bl;
+    var th = c + uh,
+      bb = th - c,
+      tl = c - (th - bb) + (uh - bb);
+    return th + roundOddSum(tl, ul);
+  }
+
+  // One entry of a matrix product as numpy computes it: the fma chain over k. Zero
+  // products leave the chain unchanged (up to the sign of a zero), so they are skipped,
+  // and the first product is just rounded (fma(a, b, 0) = RN(a b)).
+  function dotChain(a, ao, as, b, bo, bs, n) {
+    var acc = 0.0,
+      first = true;
+    for (var k = 0; k < n; k++) {
+      var x = a[ao + k * as],
+        y = b[bo + k * bs];
+      if (x === 0 || y === 0) continue;
+      acc = first ? x * y : fma(x, y, acc);
+      first = false;
+    }
+    return acc;
+  }
+  // The same sum with ordinary multiply-adds: faster, and within an ulp or two of it;
+  // used where Python does not use the matrix product either (the dense output).
+  function dotPlain(a, ao, as, b, bo, bs, n) {
+    var acc = 0.0;
+    for (var k = 0; k < n; k++) {
+      var x = a[ao + k * as];
+      if (x !== 0) acc += x * b[bo + k * bs];
+    }
+    return acc;
+  }
+
   // ------------------------------------------------------------------ 6x6 exponential
   // Python's fd _expm: scaling and squaring of the Taylor series, with one scaling
   // 2^-s and one stopping rule for the whole stack of matrices (as numpy does it on
@@ -134,20 +214,18 @@
   var N6 = 6,
     S6 = 36;
 
-  function matmulStack(A, B, out, count) {
+  function matmulStack(A, B, out, count, dot) {
     for (var q = 0; q < count; q++) {
       var o = q * S6;
       for (var i = 0; i < N6; i++) {
         for (var j = 0; j < N6; j++) {
-          var acc = 0.0;
-          for (var k = 0; k < N6; k++) acc += A[o + i * N6 + k] * B[o + k * N6 + j];
-          out[o + i * N6 + j] = acc;
+          out[o + i * N6 + j] = dot(A, o + i * N6, 1, B, o + j, N6, N6);
         }
       }
     }
   }
 
-  function expmStack(A, count) {
+  function expmStack(A, count, dot) {
     var nrm = 0.0,
       q,
       i,
@@ -174,7 +252,7 @@
       }
     }
     for (var k = 1; k <= 30; k++) {
-      matmulStack(term, B, tmp, count);
+      matmulStack(term, B, tmp, count, dot);
       var tmax = 0.0,
         emax = 0.0;
       for (i = 0; i < n; i++) {
@@ -189,7 +267,7 @@
       if (tmax < 1e-18 * emax) break;
     }
     for (var r = 0; r < s; r++) {
-      matmulStack(E, E, tmp, count);
+      matmulStack(E, E, tmp, count, dot);
       var sw = E;
       E = tmp;
       tmp = sw;
@@ -204,6 +282,7 @@
     [0.0, 0.0, 6.0, -12.0],
     [0.0, 0.0, -2.0, 6.0],
   ];
+  var HBF = new Float64Array([].concat(HB[0], HB[1], HB[2], HB[3])); // row-major
 
   /**
    * Coefficients of the fd-hermite step for each step length in hs (Python
@@ -211,7 +290,8 @@
    * returns {E: Float64Array(4 n) (e00 e01 e10 e11), C: Float64Array(8 n) (cu0..cu3,
    * cv0..cv3; columns multiply f_n, h f'_n, f_n+1, h f'_n+1), phi: Float64Array(8 n)}.
    */
-  function hermitePropagator(d, hs) {
+  function hermitePropagator(d, hs, fast) {
+    var dot = fast ? dotPlain : dotChain;
     var count = hs.length;
     var A = new Float64Array(count * S6);
     for (var q = 0; q < count; q++) {
@@ -226,7 +306,7 @@
       A[o + 3 * N6 + 4] = 1.0;
       A[o + 4 * N6 + 5] = 1.0;
     }
-    var X = expmStack(A, count);
+    var X = expmStack(A, count, dot);
     var E = new Float64Array(4 * count),
       C = new Float64Array(8 * count),
       phi = new Float64Array(8 * count);
@@ -238,11 +318,7 @@
       E[4 * q + 3] = X[o + N6 + 1];
       for (var i = 0; i < 2; i++) {
         for (var k = 0; k < 4; k++) phi[8 * q + 4 * i + k] = X[o + i * N6 + 2 + k];
-        for (var r = 0; r < 4; r++) {
-          var acc = 0.0;
-          for (k = 0; k < 4; k++) acc += phi[8 * q + 4 * i + k] * HB[r][k];
-          C[8 * q + 4 * i + r] = acc;
-        }
+        for (var r = 0; r < 4; r++) C[8 * q + 4 * i + r] = dot(phi, 8 * q + 4 * i, 1, HBF, 4 * r, 1, 4);
       }
     }
     return { E: E, C: C, phi: phi };
@@ -809,14 +885,58 @@
     for (k = 0; k < 4; k++) ft += (c[k] * powers[k]) / fac[k];
     var v = nd.v[j];
     if (hp > 0) {
-      var pr = hermitePropagator(d, [hp]);
+      var row = velocityRow(d, hp);
       var u0 = nd.u[j],
         v0 = nd.v[j];
       var cp = [c[0] * powers[0], c[1] * powers[1], c[2] * powers[2], c[3] * powers[3]];
-      v = pr.E[2] * u0 + pr.E[3] * v0;
-      for (k = 0; k < 4; k++) v += pr.phi[4 + k] * cp[k];
+      v = row[0] * u0 + row[1] * v0;
+      for (k = 0; k < 4; k++) v += row[2 + k] * cp[k];
     }
     return 2.0 * v - ft;
+  }
+
+  // Row 1 (the u_t row) of the propagator exp(A) of a partial step hp: [E10, E11,
+  // phi_10..phi_13]. Row i of A^k depends only on row i of A^(k-1), so the Taylor
+  // series of that row alone is summed; A has norm <= ~2 when the 2x2 block is small,
+  // and the series then needs no scaling. Otherwise the full 6x6 exponential.
+  var rowTerm = new Float64Array(6),
+    rowSum = new Float64Array(6);
+  function velocityRow(d, hp) {
+    var a01 = hp,
+      a10 = -d.Omega2 * hp,
+      a11 = -2.0 * d.beta * hp,
+      a12 = 2.0 * d.mu * hp;
+    if (hp > 1 || Math.abs(a10) + Math.abs(a11) + Math.abs(a12) > 1) {
+      var pr = hermitePropagator(d, [hp], true);
+      return [pr.E[2], pr.E[3], pr.phi[4], pr.phi[5], pr.phi[6], pr.phi[7]];
+    }
+    var r = rowTerm,
+      S = rowSum,
+      i;
+    for (i = 0; i < 6; i++) r[i] = S[i] = 0.0;
+    r[1] = S[1] = 1.0;
+    for (var k = 1; k <= 40; k++) {
+      var r0 = r[0],
+        r1 = r[1],
+        r2 = r[2],
+        r3 = r[3],
+        r4 = r[4];
+      r[0] = (r1 * a10) / k;
+      r[1] = (r0 * a01 + r1 * a11) / k;
+      r[2] = (r1 * a12) / k;
+      r[3] = r2 / k;
+      r[4] = r3 / k;
+      r[5] = r4 / k;
+      var tmax = 0.0,
+        smax = 0.0;
+      for (i = 0; i < 6; i++) {
+        S[i] += r[i];
+        if (Math.abs(r[i]) > tmax) tmax = Math.abs(r[i]);
+        if (Math.abs(S[i]) > smax) smax = Math.abs(S[i]);
+      }
+      if (tmax < 1e-18 * smax) break;
+    }
+    return [S[0], S[1], S[2], S[3], S[4], S[5]];
   }
 
   // g at one time t (Python FDSolution.g_at): V for t < 0.

@@ -175,10 +175,10 @@ test("golden: browser solver equals Python's solve_fd", async (t) => {
     }
   });
 
-  const lines = Object.entries(worst).map(([k, w]) =>
-    `${k.padEnd(20)} ${w.value.toExponential(2)}  (${w.where})`);
-  t.diagnostic("worst differences against Python (relative to each quantity's scale):\n" +
-    lines.join("\n"));
+  t.diagnostic("worst differences against Python (relative to each quantity's scale):");
+  for (const [k, w] of Object.entries(worst)) {
+    t.diagnostic(`${k.padEnd(20)} ${w.value.toExponential(2)}  (${w.where})`);
+  }
   if (process.env.IMPACTLAB_GOLDEN_REPORT) fs.writeFileSync(process.env.IMPACTLAB_GOLDEN_REPORT,
     JSON.stringify(worst, null, 1));
 });
