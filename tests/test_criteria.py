@@ -336,3 +336,59 @@ def test_match_parameter_bad_input():
         cr.match_parameter(p, "zeta", (1.0, 0.5), 1.0, lambda q: q.zeta)
     with pytest.raises(ValueError, match="same sign"):
         cr.match_parameter(p, "zeta", (0.0, 0.5), 1.0, lambda q: q.zeta)
+
+
+# ---------------------------------------------------------------------------
+# studies
+# ---------------------------------------------------------------------------
+def _rec(h15, p, **kw):
+    res = cr.HICResult(value=h15, t1=0.0, t2=0.01, window=cr.HIC15, peak_g=1.0, t_peak=0.0,
+                       resolution=1e-4)
+    return {"hic15": res, "hic36": res, "peak_g": 1.0, "p0_min_kPa": p, "ended": True, **kw}
+
+
+def test_widest_pressure_pair_on_hand_made_records():
+    recs = [_rec(100.0, -30.0), _rec(110.0, -90.0), _rec(300.0, -400.0),
+            {"ended": False}, _rec(121.0, -10.0)]
+    # pairs within 1.25: (0,1) ratio 3, (1,4) 9, (0,4) 3; 2 has no partner
+    i, j, pr, hr = cr.widest_pressure_pair(recs, "hic15", factor=1.25)
+    assert (i, j) == (1, 4)
+    assert pr == pytest.approx(9.0) and hr == pytest.approx(1.1)
+    with pytest.raises(ValueError, match="factor"):
+        cr.widest_pressure_pair(recs, "hic15", factor=1.0)
+    with pytest.raises(ValueError, match="no two impacts"):
+        cr.widest_pressure_pair([_rec(1.0, -1.0), _rec(10.0, -2.0)], factor=1.5)
+    with pytest.raises(ValueError, match="key"):
+        cr.widest_pressure_pair(recs, "hic")
+
+
+def test_speed_for_hic_reaches_the_target_when_solved_at_that_speed(table1):
+    base = cr.hic(table1, cr.paper_scales(v0=5.0)).value
+    v = cr.speed_for_hic(base, 5.0, 700.0)
+    again = cr.hic(solve_exact(preset("table1", V=v / 150.0)), cr.paper_scales(v0=v))
+    assert again.value == pytest.approx(700.0, rel=1e-9)
+    with pytest.raises(ValueError, match="target"):
+        cr.speed_for_hic(base, 5.0, 0.0)
+
+
+def test_equal_hic_partner_has_the_same_hic():
+    sc = cr.paper_scales()
+    base = preset("table2")
+    q = cr.equal_criterion_partner(base, Params(mu=0.5, K=0.01, zeta=0.5), "K", (0.01, 0.05),
+                                   sc, "hic15", solver="fd-hermite", dt=0.02)
+    assert 0.01 < q.K < 0.05 and (q.mu, q.zeta) == (0.5, 0.5)
+    h_base = cr.hic(solve_fd(base, method="fd-hermite", dt=0.02), sc).value
+    h_q = cr.hic(solve_fd(q, method="fd-hermite", dt=0.02), sc).value
+    assert h_q == pytest.approx(h_base, rel=1e-6)
+    with pytest.raises(ValueError, match="criterion"):
+        cr.criterion_measure("HIC", sc)
+    with pytest.raises(ValueError, match="solver"):
+        cr.criterion_measure("hic15", sc, solver="rk4")
+
+
+def test_survey_marks_unfinished_contacts():
+    sc = cr.paper_scales()
+    recs = cr.survey([preset("table1"), Params(mu=0.5, K=1e-4, zeta=2.0)], sc, max_time=100.0)
+    assert recs[0]["ended"] and not recs[1]["ended"]
+    assert set(recs[1]) == {"mu", "K", "zeta", "V", "ended"}
+    assert recs[0]["hic15"].resolution == pytest.approx(1e-4, rel=1e-9)

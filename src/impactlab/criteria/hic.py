@@ -1,79 +1,20 @@
-r"""Acceleration injury criteria of the container: peak g and the Head Injury Criterion.
+"""Peak g and HIC of one acceleration history: the window scan and the unit conversion.
 
-Injury biomechanics judges a head impact by the head's acceleration: its peak, in
-units of standard gravity g = 9.80665 m/s^2, and the Head Injury Criterion (HIC) of
-the US standard FMVSS 208 (Versace 1971; the window limits of Hutchinson et al. 1998):
-
-.. math::
-
-    \mathrm{HIC}_W = \max_{t_1 < t_2,\; t_2 - t_1 \le W}\;
-    (t_2 - t_1)\left[\frac{1}{t_2 - t_1}\int_{t_1}^{t_2} \frac{|a(t)|}{g}\,dt\right]^{2.5},
-
-time in seconds, with W = 15 ms (HIC15) or 36 ms (HIC36). HIC is conventionally
-written without units (strictly g^2.5 s). This module computes both from the
-container acceleration ``u_tt`` of a solution of eqs (6)-(9) (the exact solution of
-:mod:`impactlab.exact` or a finite-difference solution of :mod:`impactlab.fd`), or
-from sampled histories.
-
-Units and sign
---------------
-The solvers are dimensionless (eq. (5)): time in units of l/c, the acceleration
-``u_tt`` of a solve at velocity ratio ``V = v0/c``. A :class:`~impactlab.params.Scales`
-gives the physical units: ``t_hat = t * scales.time`` and, since the equations are
-linear in V, ``a_hat = (u_tt / V) * scales.acceleration`` with
-``scales.acceleration = c v0 / l``. So a preset solved at ``V = 1`` (outputs A/V) and
-``Scales(v0=5)`` describe an impact at 5 m/s; only ``scales.v0`` sets the speed. The
-paper's own scales (wave speed "a high 150 m/sec", l = 150 mm, one time unit = 1 ms)
-are :func:`paper_scales`. HIC grows as ``v0**2.5`` at fixed dimensionless parameters.
-
-The container moves toward the wall (u > 0) and is decelerated during the contact
-(u_tt < 0 for most of it). The criteria use the *magnitude* ``|u_tt|``, the
-one-dimensional resultant acceleration of the standard: a rebound of the fluid that
-briefly accelerates the container counts as much as a deceleration of the same size.
-
-Algorithm and resolution
-------------------------
-With the cumulative integral ``C(t) = int_0^t |a|``, the integral over any window is
-``C(t_2) - C(t_1)``. Window ends are restricted to the sample times; all pairs with
-``t_2 - t_1 <= W`` are scanned by lag (index difference k = 1, 2, ...), each lag
-vectorised over all start indices, stopping at the first lag for which no pair fits
-in the window: O(n w) work for n samples and w samples per window, exact over those
-pairs. For an exact solution the samples are a uniform grid of step ``dt`` (in l/c)
-and ``C`` is exact there: ``C`` is the sum of ``|u_t(b_{k+1}) - u_t(b_k)|`` between the
-sign changes ``b_k`` of ``u_tt`` (the zeros of the series' derivative), so the only
-approximation is that window ends lie on the grid: an error of second order in
-``dt`` at an interior maximum, and of first order (up to a fraction ``dt/W``)
-when the window limit is active and W is not a whole number of steps (at the
-paper's scales W = 15 and 36 time units, whole multiples of the default step).
-For sampled data ``C`` integrates the piecewise linear interpolant of ``|a|``
-exactly (the trapezoid rule, with the zero crossing inside a step where ``a``
-changes sign); for a finite-difference solution the
-window ends may be thinned to every few grid samples (``end_step``) while ``C``
-still uses all of them. The largest spacing of the window ends is returned as
-``HICResult.resolution``.
-
-References
-----------
-Versace J. (1971), A review of the severity index, SAE 710881. US Code of Federal
-Regulations, 49 CFR 571.208 (FMVSS 208), S6.2. Hutchinson J., Kaiser M. J. and
-Lankarani H. M. (1998), The Head Injury Criterion (HIC) functional, Applied
-Mathematics and Computation 96, 1-16.
+See :mod:`impactlab.criteria` for the definitions, the sign convention and the
+algorithm.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
-import mpmath
 import numpy as np
 
-from .exact import ExactSolution
-from .fd import solve_fd
-from .fd.solution import FDSolution
-from .params import Params, Scales, check_real
-from .physical import G0, paper_estimates, scales_for_wave_speed
+from ..exact import ExactSolution
+from ..fd.solution import FDSolution
+from ..params import Scales, check_real
+from ..physical import G0, paper_estimates, scales_for_wave_speed
 
 __all__ = [
     "G0",
@@ -85,9 +26,6 @@ __all__ = [
     "hic",
     "acceleration_history",
     "peak_g",
-    "impact_criteria",
-    "survey",
-    "match_parameter",
 ]
 
 #: The two standard HIC windows [s].
@@ -436,138 +374,3 @@ def peak_g(source, scales: Scales, *, V: float = 1.0) -> tuple[float, float]:
     ts, ag = _units(scales, V)
     k = int(np.argmax(np.abs(a)))
     return float(abs(a[k]) * ag), float(t[k] * ts)
-
-
-# -- studies ---------------------------------------------------------------------
-def impact_criteria(source, scales: Scales, *, dt: float = 0.01,
-                    end_step: float | None = None) -> dict:
-    """HIC15, HIC36, peak g and the most negative contrecoup pressure of a solution.
-
-    Parameters
-    ----------
-    source : ExactSolution or FDSolution
-        With its contact ended.
-    scales : Scales
-    dt, end_step : float, optional
-        The window-end grid of an exact or FD solution (see :func:`hic`).
-
-    Returns
-    -------
-    dict
-        ``mu``, ``K``, ``zeta``, ``V``; ``hic15``, ``hic36`` (:class:`HICResult`);
-        ``peak_g``, ``t_peak`` [s]; ``p0_min`` (the most negative P(0,t)/V,
-        dimensionless), ``p0_min_kPa`` (the same in kPa, ``p0_min * rho c v0``),
-        ``t_p0_min`` [s]; ``contact`` [s], the contact duration.
-    """
-    if not isinstance(source, ExactSolution | FDSolution):
-        raise ValueError(f"source must be an ExactSolution or FDSolution, got "
-                         f"{type(source).__name__}")
-    scales = _check_scales(scales)
-    kw = {"dt": dt} if isinstance(source, ExactSolution) else {"end_step": end_step}
-    h15 = hic(source, scales, HIC15, **kw)
-    h36 = hic(source, scales, HIC36, **kw)
-    p = source.params
-    pm = source.p0_min
-    return {"mu": p.mu, "K": p.K, "zeta": p.zeta, "V": p.V, "hic15": h15, "hic36": h36,
-            "peak_g": h15.peak_g, "t_peak": h15.t_peak, "p0_min": pm.value / p.V,
-            "p0_min_kPa": pm.value / p.V * scales.pressure / 1e3,
-            "t_p0_min": pm.t * scales.time, "contact": source.t_contact * scales.time}
-
-
-def survey(params_list, scales: Scales, *, method: str = "fd-hermite", dt: float = 0.02,
-           end_step: float | None = 0.1, max_time: float | None = None) -> list[dict]:
-    """:func:`impact_criteria` for many parameter sets, solved by finite differences.
-
-    Parameters
-    ----------
-    params_list : iterable of Params
-    scales : Scales
-    method : str, optional
-        An :func:`impactlab.fd.solve_fd` method; default ``"fd-hermite"`` (fourth
-        order, fast).
-    dt : float, optional
-        Time step in l/c (default 0.02).
-    end_step : float, optional
-        Spacing of the HIC window ends in l/c (default 0.1: 0.1 ms at the paper's
-        scales, the 10 kHz of crash-test data); None for every grid sample.
-    max_time : float, optional
-        Passed to :func:`solve_fd`.
-
-    Returns
-    -------
-    list of dict
-        One :func:`impact_criteria` record per parameter set whose contact ended,
-        each with ``"ended": True``; a set whose contact had not ended by
-        ``max_time`` gives ``{"mu", "K", "zeta", "V", "ended": False}`` only.
-    """
-    scales = _check_scales(scales)
-    out = []
-    for p in params_list:
-        sol = solve_fd(p, method=method, dt=dt, max_time=max_time)
-        if not sol.contact_ended:
-            out.append({**p.as_dict(), "ended": False})
-            continue
-        out.append({**impact_criteria(sol, scales, end_step=end_step), "ended": True})
-    return out
-
-
-def match_parameter(params: Params, vary: str, bracket, target: float,
-                    measure: Callable[[Params], float], *, xtol: float = 1e-9) -> Params:
-    """The parameter set, one parameter changed, at which ``measure`` equals ``target``.
-
-    Solves ``measure(params.replace(vary=x)) = target`` for x in the bracket with
-    mpmath's bracketing Anderson-Bjoerck solver (``mpmath.findroot(...,
-    solver="anderson")``).
-
-    Parameters
-    ----------
-    params : Params
-        The other parameters.
-    vary : {"mu", "K", "zeta"}
-        The parameter to change.
-    bracket : (float, float)
-        ``lo < hi``, allowed values of ``vary``, with ``measure - target`` of
-        opposite signs at the two ends.
-    target : float
-        The value to match (e.g. another impact's HIC15).
-    measure : callable
-        Params -> float, e.g. ``lambda p: hic(solve_exact(p), scales).value``.
-    xtol : float, optional
-        Tolerance on x, relative to the bracket's width.
-
-    Returns
-    -------
-    Params
-
-    Raises
-    ------
-    ValueError
-        For an unknown ``vary``, a bad bracket, or no sign change over it.
-    """
-    if vary not in ("mu", "K", "zeta"):
-        raise ValueError(f"vary must be 'mu', 'K' or 'zeta', got {vary!r}")
-    try:
-        lo, hi = (float(x) for x in bracket)
-    except (TypeError, ValueError):
-        raise ValueError(f"bracket must be a pair (lo, hi), got {bracket!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ValueError(f"bracket must satisfy lo < hi (finite), got {bracket!r}")
-    target = check_real("target", target, allowed="a finite number")
-
-    def f(x):
-        return measure(params.replace(**{vary: float(x)})) - target
-
-    f_lo, f_hi = f(lo), f(hi)
-    if f_lo == 0.0:
-        return params.replace(**{vary: lo})
-    if f_hi == 0.0:
-        return params.replace(**{vary: hi})
-    if (f_lo > 0) == (f_hi > 0):
-        raise ValueError(f"measure - target has the same sign at both ends of the bracket "
-                         f"{vary} = {lo:.6g} ({f_lo:+.4g}) and {hi:.6g} ({f_hi:+.4g})")
-    x = float(mpmath.findroot(f, (lo, hi), solver="anderson", tol=xtol * (hi - lo),
-                              maxsteps=200, verify=False))
-    if not lo <= x <= hi:
-        raise ValueError(f"the root search for {vary} left the bracket [{lo:.6g}, {hi:.6g}]")
-    return params.replace(**{vary: x})
-
