@@ -517,7 +517,7 @@
                points: { show: false } };
     }));
     var opts = {
-      width: widthOf(box), height: cfg.height || 220,
+      width: widthOf(box), height: heightOf(cfg, widthOf(box)),
       legend: { show: false },
       cursor: cfg.cursor === false ? { show: false } : { sync: cfg.sync ? { key: cfg.sync } : undefined, points: { show: false }, drag: { x: false, y: false } },
       scales: {
@@ -552,7 +552,7 @@
         var w = widthOf(box);
         if (w !== lastW) {
           lastW = w;
-          self.u.setSize({ width: w, height: cfg.height || 220 });
+          self.u.setSize({ width: w, height: heightOf(cfg, w) });
           if (cfg.onResize) cfg.onResize(w);
         }
       });
@@ -572,6 +572,10 @@
     if (this.ro) this.ro.disconnect();
     this.u.destroy();
   };
+
+  function heightOf(cfg, w) {
+    return cfg.heightFor ? cfg.heightFor(w) : (cfg.height || 220);
+  }
 
   function axisValues(u, splits) {
     return splits.map(function (v) { return fmt(Math.abs(v) < 1e-13 ? 0 : v, 4); });
@@ -687,6 +691,7 @@
       }
     });
     out.style.display = "none";
+    view.linkBox = { reset: function () { if (out.style.display !== "none") { out.style.display = "none"; status.textContent = ""; } } };
     return h("div", { class: "il-actions" }, [btn, status, out]);
   }
 
@@ -765,6 +770,7 @@
   BaseView.prototype.recompute = function () {
     var t0 = (root.performance || Date).now();
     this.el.setAttribute("data-ready", "false");
+    if (this.linkBox && this.kind !== "field") this.linkBox.reset();
     try {
       this.compute();
       this.draw();
@@ -1145,7 +1151,8 @@
       draw: function (u) { self.drawCurves(u, "A"); }
     });
     this.chartS = new Chart(this.boxS, {
-      height: 396, cursor: false, xLabel: "peak |A/V| (acceleration)", yLabel: "most negative P(0,t)/V",
+      height: 396, heightFor: function (w) { return Math.round(Math.min(396, Math.max(260, 0.8 * w))); },
+      cursor: false, xLabel: "peak |A/V| (acceleration)", yLabel: "most negative P(0,t)/V",
       xRange: function () { return [0, self.planeX || 1]; },
       yRange: function () { return [self.planeY || -1, 0]; },
       series: [{ label: "", stroke: "transparent" }],
@@ -1382,13 +1389,15 @@
     el.appendChild(this.readout);
 
     this.chartH = new Chart(this.boxH, {
-      height: 300, cursor: false, xLabel: "t (units of ℓ/c)", yLabel: "x (0 = contrecoup, 1 = coup)",
+      height: 300, heightFor: function (w) { return Math.round(Math.min(300, Math.max(220, 0.75 * w))); },
+      cursor: false, xLabel: "t (units of ℓ/c)", yLabel: "x (0 = contrecoup, 1 = coup)",
       xRange: function () { return [0, self.tEnd || 1]; }, yRange: function () { return [0, 1]; },
       series: [{ label: "", stroke: "transparent" }],
       draw: function (u) { self.drawHeat(u); }
     });
     this.chartX = new Chart(this.boxX, {
-      height: 300, cursor: false, xLabel: "x (0 = contrecoup, 1 = coup)", yLabel: "P(x,t)/V",
+      height: 300, heightFor: function (w) { return Math.round(Math.min(300, Math.max(220, 0.75 * w))); },
+      cursor: false, xLabel: "x (0 = contrecoup, 1 = coup)", yLabel: "P(x,t)/V",
       xRange: function () { return [0, 1]; },
       yRange: function () { var v = 1.1 * (self.vmax || 1); return [-v, v]; },
       series: [{ label: "min", stroke: "#999", width: 1, dash: [5, 4] }, { label: "max", stroke: "#999", width: 1, dash: [5, 4] },
@@ -1460,8 +1469,11 @@
       var tEnd = this.tEnd = r.tStop;
       var steps = r.N - 1, every = Math.max(1, Math.ceil(steps / MAX_ROWS)), nt = Math.floor(steps / every) + 1;
       var tr = this.tRows = new Float64Array(nt);
-      for (var j = 0; j < nt; j++) tr[j] = Math.min(raw.t[j * every], tEnd);
-      if (tr[nt - 1] < tEnd) { tr = this.tRows = Float64Array.from(Array.prototype.slice.call(tr).concat([tEnd])); nt += 1; }
+      // grid times only (where the field is the scheme's own values, and cheap), every
+      // ``every`` steps, up to the end of contact
+      for (var j = 0; j < nt; j++) tr[j] = raw.t[j * every];
+      while (nt > 2 && tr[nt - 1] > tEnd) nt -= 1;
+      tr = this.tRows = tr.subarray(0, nt);
       var fld = this.fld = new Float64Array(nt * nx), lo = this.lo = new Float64Array(nx), hi = this.hi = new Float64Array(nx);
       lo.fill(Infinity); hi.fill(-Infinity);
       var vmax = 0, V = this.V;
@@ -1478,8 +1490,9 @@
       this.vmax = Math.max(vmax, 1e-12);
       this.nt = nt; this.nx = nx;
       this.paintHeat();
+      // at the start the profile shows the most negative P(0,t); after a parameter change
+      // the time slider keeps its position (as FieldView does)
       if (this.tPin === null && this.firstDone === undefined) this.tPin = r.p0Min.t;
-      if (this.tPin === null) this.tPin = r.p0Min.t;
       this.firstDone = true;
     }
     var R = this.result;
@@ -1513,7 +1526,7 @@
     if (!this.heatCanvas || !this.tRows) return;
     var ctx = u.ctx, b = u.bbox, tr = this.tRows;
     // each column j is drawn over [t_j - half a row, t_j + half a row] (nearest)
-    var t0 = u.valToPos(0, "x", true), t1 = u.valToPos(this.tEnd, "x", true);
+    var t0 = u.valToPos(tr[0], "x", true), t1 = u.valToPos(tr[tr.length - 1], "x", true);
     var half = tr.length > 1 ? 0.5 * (t1 - t0) / (tr.length - 1) : 0;
     ctx.save();
     ctx.imageSmoothingEnabled = false;
