@@ -86,7 +86,8 @@ high-precision series of any other piece (:meth:`ExactSolution.evaluate_mp`,
 it. The number of pieces grows with the number of traversals and with mu (the
 arrival ringing, see :func:`impactlab.fd.hermite_mesh`); a build is limited
 to :data:`MAX_PIECES` pieces (about 10 s and 300 MB on the development
-machine). The work is estimated before building (the rebound time from a
+machine) inside the slider box, :data:`MAX_PIECES_OUTSIDE` (about 2 s) outside
+it. The work is estimated before building (the rebound time from a
 coarse ``fd-improved`` solve, and the pieces per traversal) and checked while
 building; a case beyond the limit raises :class:`WorkLimitError` (a
 ``ValueError``) at once, with the advice to use ``fd-hermite``. In the slider
@@ -105,10 +106,10 @@ import gmpy2
 import mpmath
 import numpy as np
 
-from .params import DEFAULT_T_MAX, Params, check_real
+from .params import DEFAULT_T_MAX, Params, check_real, in_slider_box
 
 __all__ = ["ExactSolution", "Extremum", "ContactNotEndedError", "WorkLimitError", "solve_exact",
-           "QUANTITIES", "MAX_PIECES", "DPS_RANGE"]
+           "QUANTITIES", "MAX_PIECES", "MAX_PIECES_OUTSIDE", "DPS_RANGE"]
 
 QUANTITIES = ("u", "v", "a", "P0", "g")
 _CONTRACT_DIGITS = 12
@@ -119,6 +120,9 @@ _RHO_H = 2.0
 #: (both builds, float64 coefficients kept), so the limit bounds a solve by about
 #: 10 s and 300 MB (``benchmarks/bench_limits.py``). Beyond it use ``fd-hermite``.
 MAX_PIECES = 40_000
+#: The work limit outside the slider box (:data:`impactlab.params.SLIDER_BOX`):
+#: about 2 s, so that any accepted parameters solve or fail within 2 s.
+MAX_PIECES_OUTSIDE = 5_000
 #: Supported working precisions (decimal digits).
 DPS_RANGE = (15, 100)
 #: Factor of eps * sum|c_k| in the float64 evaluation error estimate.
@@ -204,7 +208,8 @@ class _Build:
 
     Work: at most ``max_pieces`` pieces; the build raises :class:`WorkLimitError`
     as soon as the pieces built so far, plus the current traversal's count for
-    each traversal still to go up to ``t_work``, exceed it.
+    each traversal still to go up to ``t_work`` (up to ``t_max`` once past
+    ``t_work`` without an end), exceed it.
     """
 
     MAX_HALVINGS = 30
@@ -281,7 +286,9 @@ class _Build:
                     if max_pieces is not None and len(self.t0) > max_pieces:
                         raise WorkLimitError(n + off)
                 self.cuts.append(cut)
-                if max_pieces is not None and n + 1 < n_work:
+                if max_pieces is not None:
+                    if n + 1 >= n_work:  # past the estimated end: the time limit counts
+                        n_work = n_max
                     if len(self.t0) + len(cut) * (n_work - n - 1) > max_pieces:
                         raise WorkLimitError(n + 1)
 
@@ -333,10 +340,18 @@ class _Build:
             f = cu
         if f[0] > np.sum(np.abs(f[1:])):
             return
-        nz = np.nonzero(f)[0]
-        roots = np.polynomial.polynomial.polyroots(f[: nz[-1] + 1]) if nz.size > 1 else []
+        # drop the high-order coefficients too small to matter on [0, 1] (they would
+        # only put overflowing roots far outside it into the companion matrix)
+        nz = np.nonzero(np.abs(f) > 1e-30 * np.max(np.abs(f)))[0]
+        roots = []
+        if nz.size > 1:
+            with np.errstate(all="ignore"):
+                try:
+                    roots = np.polynomial.polynomial.polyroots(f[: nz[-1] + 1])
+                except np.linalg.LinAlgError:  # fall back to the sample points alone
+                    roots = np.linspace(0.0, 1.0, 257)[1:]
         zs = sorted(float(r.real) for r in np.atleast_1d(roots)
-                    if abs(r.imag) < 1e-8 and 1e-12 < r.real <= 1.0 + 1e-12)
+                    if np.isfinite(r) and abs(r.imag) < 1e-8 and 1e-12 < r.real <= 1.0 + 1e-12)
         zs.append(1.0)
         prev = 1e-12 if p == 0 else 0.0
         for z in zs:
@@ -467,13 +482,14 @@ class ExactSolution:
             t_est = estimate_end(params, t_max)
             if t_est is not None:
                 t_work = min(t_max, 1.2 * t_est + 2.0)
-        if J * math.ceil(t_work) > MAX_PIECES:
+        self.max_pieces = MAX_PIECES if in_slider_box(params) else MAX_PIECES_OUTSIDE
+        if J * math.ceil(t_work) > self.max_pieces:
             raise self._work_error(J * math.ceil(t_work), t_work, None)
         while True:
             N = _n_terms(rho / J, dps)
             try:
                 lo = _Build(params, J, N, dps, t_max, end, stop_at_end,
-                            max_pieces=MAX_PIECES, t_work=t_work)
+                            max_pieces=self.max_pieces, t_work=t_work)
             except WorkLimitError as exc:
                 raise self._work_error(None, t_work, float(exc.args[0])) from None
             hi = _Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts,
@@ -506,12 +522,17 @@ class ExactSolution:
 
     def _work_error(self, needed, t_work, t_reached) -> WorkLimitError:
         p = self.params
-        what = (f"about {needed:,} series pieces" if needed is not None
-                else f"more than {MAX_PIECES:,} series pieces (reached by t = {t_reached:.6g})")
+        lim = self.max_pieces
+        amount = (f"{needed:,}" if needed is not None and needed < 1e7 else f"{needed:.3g}")
+        what = (f"about {amount} series pieces" if needed is not None
+                else f"more than {lim:,} series pieces (reached by t = {t_reached:.6g})")
+        where = ("about 10 s, 300 MB" if lim == MAX_PIECES
+                 else "about 2 s outside the slider box 0.05 <= mu <= 10, 1e-4 <= K <= 1, "
+                 "0 <= zeta <= 2")
         return WorkLimitError(
             f"exact method: mu={p.mu:g}, K={p.K:g}, zeta={p.zeta:g} need {what} to reach "
-            f"t = {t_work:.6g}; its work limit is {MAX_PIECES:,} pieces (about 10 s, 300 MB): "
-            f"use the fd-hermite method, or a shorter time limit"
+            f"t = {t_work:.6g}; its work limit is {lim:,} pieces ({where}): use the "
+            f"fd-hermite method, or a shorter time limit"
         )
 
     @staticmethod

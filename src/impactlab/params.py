@@ -49,7 +49,8 @@ import math
 import numbers
 from dataclasses import dataclass
 
-__all__ = ["Params", "Scales", "check_real", "DEFAULT_T_MAX", "SUPPORTED"]
+__all__ = ["Params", "Scales", "check_real", "DEFAULT_T_MAX", "SUPPORTED", "SLIDER_BOX",
+           "in_slider_box"]
 
 #: The default time limit (time units l/c) of every solver; see the module docstring.
 DEFAULT_T_MAX = 6000.0
@@ -59,6 +60,15 @@ DEFAULT_T_MAX = 6000.0
 #: (zeta Omega + mu)**2, V / Omega, ...) could overflow or fall into subnormal
 #: numbers, where float64 loses digits (a subnormal V = 1e-320 gives P/V 0.2 % off).
 SUPPORTED = {"mu": (1e-30, 1e30), "K": (1e-30, 1e30), "zeta": (0.0, 1e30), "V": (1e-100, 1e100)}
+
+#: The slider box of the book (closed ranges): where the solvers' time and memory
+#: are benchmarked (``benchmarks/bench_limits.py``) and the work limits are set.
+SLIDER_BOX = {"mu": (0.05, 10.0), "K": (1e-4, 1.0), "zeta": (0.0, 2.0)}
+
+
+def in_slider_box(params) -> bool:
+    """True if mu, K and zeta lie in :data:`SLIDER_BOX` (any V)."""
+    return all(lo <= getattr(params, name) <= hi for name, (lo, hi) in SLIDER_BOX.items())
 
 
 def check_real(name: str, value, *, low=None, low_open=True, high=None, allowed: str):

@@ -134,7 +134,8 @@ def hermite_propagator(params: Params, dt: float) -> dict:
     A[:, 1, 1] = -2.0 * beta * hv
     A[:, 1, 2] = 2.0 * params.mu * hv  # b * p_0, p_0 the forcing
     A[:, 2, 3] = A[:, 3, 4] = A[:, 4, 5] = 1.0  # d p_k / d(tau/h) = p_{k+1}
-    X = _expm(A)
+    with np.errstate(over="ignore", invalid="ignore"):  # checked by solve_fd
+        X = _expm(A)
     E = X[:, :2, :2]
     phi = X[:, :2, 2:6]  # column k: response to forcing (tau/h)^k / k!
     C = phi @ HERMITE_BASIS.T

@@ -45,19 +45,23 @@ _RUNNERS = {
 def estimate_end(params, t_max: float) -> float | None:
     """A cheap estimate of the rebound time, or None if it comes after ``t_max``.
 
-    ``fd-improved`` on a coarse grid (dt = 0.05, coarser for t_max > 6000 so that
-    at most 600,000 steps are taken, some 0.2 s). Used only to budget work before a
-    fine solve (:func:`solve_fd`, :class:`impactlab.exact.ExactSolution`): a
-    budget set from it is still enforced while the fine solve runs.
+    ``fd-hermite`` on the plain grid (no refinement) with dt = 0.05, coarser for
+    t_max > 6000 so that at most 600,000 steps are taken (some 0.2 s); being
+    exact for the container's own motion it stays close even for stiff damping.
+    Used only to budget work before a fine solve (:func:`solve_fd`,
+    :class:`impactlab.exact.ExactSolution`); a budget set from it is still
+    enforced while the fine solve runs.
     """
     params = check_params(params)
     t_max = check_real("t_max", t_max, low=0.0, high=1e6, allowed="0 < t_max <= 1e6")
     M = max(1, min(10, int(600_000 // (2.0 * t_max))))
     nmax = max(1, math.ceil(t_max * 2 * M - 1e-9))
-    us, vs, _, _, _ = run_improved(params, M, nmax, True)
-    if us[-1] > 0.0:
+    with np.errstate(all="ignore"):
+        us = run_hermite(params, M, nmax, True, None)[0]
+    below = np.nonzero(np.asarray(us[1:]) <= 0.0)[0]
+    if not below.size:
         return None
-    return (len(us) - 1) / (2.0 * M)
+    return (int(below[0]) + 1) / (2.0 * M)
 
 
 def _budget_error(dt, sub, T, needed, hint):
@@ -178,12 +182,19 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
         t_design = design_time(params, t_end, nmax / twoM)
     per_unit, n_run = _plan(params, method, dt, M, nmax, stop, t_design)
     T = nmax / twoM
-    us, vs, as_, gl, J, out_index, t_int, slopes = _RUNNERS[method](params, M, n_run, stop,
-                                                                     t_design)
+    with np.errstate(all="ignore"):  # an overflow is reported below, not warned about
+        us, vs, as_, gl, J, out_index, t_int, slopes = _RUNNERS[method](params, M, n_run, stop,
+                                                                         t_design)
     u_i = np.array(us)
     v_i = np.array(vs)
     a_i = np.array(as_)
     g_all = np.array(gl)  # g_all[m] = g at mesh node m - J (one unit earlier than node m)
+    if not all(np.all(np.isfinite(q)) for q in (u_i, v_i, a_i, g_all)):
+        raise ValueError(
+            f"{method}: the solution overflowed for mu={params.mu:g}, K={params.K:g}, "
+            f"zeta={params.zeta:g} at dt={dt:g} (Omega dt = {params.Omega * dt:.3g}, "
+            f"(zeta Omega + mu) dt = {params.beta * dt:.3g}); use a smaller dt"
+        )
     n_int = u_i.size - 1
     P0_i = v_i - g_all[: n_int + 1]
     g_i = g_all[J:]
