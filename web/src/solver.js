@@ -419,13 +419,15 @@
   // ------------------------------------------------------------------ growable storage
   // Histories at the mesh nodes. gl, gpl, gpr carry an offset of J (one time unit):
   // gl[m] = g at node m - J, i.e. the forcing f = g(t - 1) at node m.
+  // fd-improved carries a (its recurrence needs it), fd-hermite the slopes of g
+  // instead (its a is recomputed from u, v and g when the grid values are read out).
   function Store(J, capNodes, withSlopes) {
     this.J = J;
     this.cap = capNodes; // mesh nodes storable in u, v, a
     this.withSlopes = withSlopes;
     this.u = new Float64Array(capNodes);
     this.v = new Float64Array(capNodes);
-    this.a = new Float64Array(capNodes);
+    this.a = withSlopes ? null : new Float64Array(capNodes);
     this.gl = new Float64Array(capNodes + J);
     if (withSlopes) {
       this.gpl = new Float64Array(capNodes + J);
@@ -444,7 +446,7 @@
     while (cap <= n) cap *= 2;
     this.u = grow(this.u, cap);
     this.v = grow(this.v, cap);
-    this.a = grow(this.a, cap);
+    if (!this.withSlopes) this.a = grow(this.a, cap);
     this.gl = grow(this.gl, cap + this.J);
     if (this.withSlopes) {
       this.gpl = grow(this.gpl, cap + this.J);
@@ -458,7 +460,7 @@
     if (d.alpha < 1.0) {
       est = Math.min(tMax, 2.0 * (Math.PI / (d.omega * Math.sqrt(1.0 - d.alpha * d.alpha))) + 10.0);
     } else {
-      est = Math.min(tMax, 400.0);
+      est = Math.min(tMax, 1000.0); // overdamped: the fluid may still end the contact
     }
     return Math.max(64, Math.ceil(est * nodesPerUnit) + 16);
   }
@@ -527,7 +529,7 @@
     return nmax;
   }
 
-  // fd-hermite (Python run_hermite). Returns {nEnd, J, mesh}.
+  // fd-hermite (Python run_hermite). Returns the last mesh node reached.
   function runHermite(d, M, nmax, st, mesh, coefs) {
     var om2 = d.Omega2,
       zom = d.zeta * d.Omega,
@@ -550,7 +552,6 @@
     st.gpr[J] = 2.0 * a0;
     st.u[0] = 0.0;
     st.v[0] = V;
-    st.a[0] = a0;
     // runs of consecutive substeps with the same coefficients
     var runEnd = new Int32Array(J);
     runEnd[J - 1] = J;
@@ -568,7 +569,6 @@
         st.ensure(m);
         var us = st.u,
           vs = st.v,
-          as = st.a,
           gl = st.gl,
           gpl = st.gpl,
           gpr = st.gpr;
@@ -599,7 +599,6 @@
           gpr[k + 1 + J] = a2 - gpr[k + 1];
           us[k + 1] = u1;
           vs[k + 1] = v1;
-          as[k + 1] = a1;
           u = u1;
           v = v1;
           if (u1 <= 0.0 && check) return k + 1;
@@ -684,6 +683,108 @@
     return { t: tj + delta * dt, value: value, index: j };
   }
 
+  // ------------------------------------------------------------------ read-out
+  // first n in 1..nLast with u[n] <= 0, or 0
+  function firstNonPositive(u, nLast) {
+    for (var n = 1; n <= nLast; n++) if (u[n] <= 0.0) return n;
+    return 0;
+  }
+
+  // time of mesh node n, as Python's t_int: (n // J) + tau[n % J], or n / 2M
+  function meshTime(mesh, J, twoM, n) {
+    return mesh ? Math.floor(n / J) + mesh.tau[n % J] : n / twoM;
+  }
+
+  // times of the mesh nodes 0..nLast (fd-hermite)
+  function meshTimes(tau, J, nLast) {
+    var tn = new Float64Array(nLast + 1);
+    var n = 0;
+    for (var k = 0; n <= nLast; k++) {
+      for (var j = 0; j < J && n <= nLast; j++, n++) tn[n] = k + tau[j];
+    }
+    return tn;
+  }
+
+  // first index of the smallest (sign -1) or largest (sign 1) of y[0..n), as np.argmin/argmax
+  function argExtreme(y, n, sign) {
+    var best = 0,
+      yb = y[0];
+    if (sign < 0) {
+      for (var i = 1; i < n; i++) if (y[i] < yb) { yb = y[i]; best = i; }
+    } else {
+      for (var k = 1; k < n; k++) if (y[k] > yb) { yb = y[k]; best = k; }
+    }
+    return best;
+  }
+
+  // first index of the largest |y| in y[0..n), as np.argmax(np.abs(y))
+  function argMaxAbs(y, n) {
+    var best = 0,
+      yb = Math.abs(y[0]);
+    for (var i = 1; i < n; i++) {
+      var ay = Math.abs(y[i]);
+      if (ay > yb) { yb = ay; best = i; }
+    }
+    return best;
+  }
+
+  // grid values of fd-improved (mesh = grid)
+  function gatherUniform(st, J, twoM, N, out) {
+    var uI = st.u,
+      vI = st.v,
+      aI = st.a,
+      gl = st.gl;
+    var t = out.t,
+      u = out.u,
+      v = out.v,
+      a = out.a,
+      P0 = out.P0,
+      g = out.g;
+    for (var m = 0; m <= N; m++) {
+      t[m] = m / twoM;
+      u[m] = uI[m];
+      v[m] = vI[m];
+      a[m] = aI[m];
+      P0[m] = vI[m] - gl[m];
+      g[m] = gl[m + J];
+    }
+  }
+
+  // grid values of fd-hermite: node k J + gridIndex[j] is grid step k 2M + j; u_tt from
+  // the ODE exactly as the runner forms it (a(0+) = -2 zeta Omega V at n = 0)
+  function gatherHermite(d, st, gridIndex, J, twoM, N, out) {
+    var om2 = d.Omega2,
+      zom = d.zeta * d.Omega,
+      tm = 2.0 * d.mu,
+      b2 = 2.0 * (zom + d.mu);
+    var uI = st.u,
+      vI = st.v,
+      gl = st.gl;
+    var t = out.t,
+      u = out.u,
+      v = out.v,
+      a = out.a,
+      P0 = out.P0,
+      g = out.g;
+    var m = 0;
+    for (var k = 0; m <= N; k++) {
+      var base = k * J;
+      for (var j = 0; j < twoM && m <= N; j++, m++) {
+        var idx = base + gridIndex[j];
+        var uu = uI[idx],
+          vv = vI[idx],
+          f = gl[idx];
+        t[m] = m / twoM;
+        u[m] = uu;
+        v[m] = vv;
+        a[m] = tm * f - om2 * uu - b2 * vv;
+        P0[m] = vv - f;
+        g[m] = gl[idx + J];
+      }
+    }
+    a[0] = -2.0 * zom * d.V;
+  }
+
   // ------------------------------------------------------------------ solve
   /**
    * Solve the model by finite differences (Python solve_fd with the default stop at
@@ -734,61 +835,38 @@
       nEnd = runImproved(d, M, nmax, st);
     }
     var nInt = nEnd; // last mesh node
-    var tau = mesh ? mesh.tau : null;
-    function tMesh(n) {
-      return tau ? Math.floor(n / J) + tau[n % J] : n / twoM;
-    }
     var uI = st.u,
       vI = st.v,
-      aI = st.a,
       gl = st.gl;
     // rebound: first mesh node n >= 1 with u <= 0, then the Hermite root in that step
     var contactEnded = false,
-      tContact = null;
-    for (var n = 1; n <= nInt; n++) {
-      if (uI[n] <= 0.0) {
-        var t0 = tMesh(n - 1);
-        var h = tMesh(n) - t0;
-        tContact = t0 + hermiteRoot(uI[n - 1], uI[n], vI[n - 1], vI[n], h);
-        contactEnded = true;
-        break;
-      }
+      tContact = 0.0;
+    var nHit = firstNonPositive(uI, nInt);
+    if (nHit > 0) {
+      var t0 = meshTime(mesh, J, twoM, nHit - 1);
+      var h = meshTime(mesh, J, twoM, nHit) - t0;
+      tContact = t0 + hermiteRoot(uI[nHit - 1], uI[nHit], vI[nHit - 1], vI[nHit], h);
+      contactEnded = true;
     }
     // grid outputs
-    var N;
-    if (mesh) {
-      N = Math.floor(nInt / J) * twoM + searchLeftInt(mesh.gridIndex, nInt % J);
-    } else {
-      N = nInt;
-    }
+    var N = mesh ? Math.floor(nInt / J) * twoM + searchLeftInt(mesh.gridIndex, nInt % J) : nInt;
     var t = new Float64Array(N + 1),
       u = new Float64Array(N + 1),
       v = new Float64Array(N + 1),
       a = new Float64Array(N + 1),
       P0 = new Float64Array(N + 1),
       g = new Float64Array(N + 1);
-    for (var m = 0; m <= N; m++) {
-      var idx = mesh ? Math.floor(m / twoM) * J + mesh.gridIndex[m % twoM] : m;
-      t[m] = m / twoM;
-      u[m] = uI[idx];
-      v[m] = vI[idx];
-      a[m] = aI[idx];
-      P0[m] = vI[idx] - gl[idx];
-      g[m] = gl[idx + J];
-    }
+    var out = { t: t, u: u, v: v, a: a, P0: P0, g: g };
+    if (mesh) gatherHermite(d, st, mesh.gridIndex, J, twoM, N, out);
+    else gatherUniform(st, J, twoM, N, out);
     // extremes over the contact (Python _contact_slice)
     var nValid = N + 1;
     if (contactEnded) {
       nValid = Math.max(1, searchRight(t, tContact * (1 + 1e-15) + 1e-9 * dt, N + 1));
     }
-    var jMin = 0,
-      jMax = 0,
-      jAcc = 0;
-    for (m = 1; m < nValid; m++) {
-      if (P0[m] < P0[jMin]) jMin = m;
-      if (P0[m] > P0[jMax]) jMax = m;
-      if (Math.abs(a[m]) > Math.abs(a[jAcc])) jAcc = m;
-    }
+    var jMin = argExtreme(P0, nValid, -1),
+      jMax = argExtreme(P0, nValid, 1),
+      jAcc = argMaxAbs(a, nValid);
     var p0Min = extremum(t, P0, jMin, nValid, twoM, dt);
     var p0Max = extremum(t, P0, jMax, nValid, twoM, dt);
     var accelPeak = extremum(t, a, jAcc, nValid, twoM, dt);
@@ -815,10 +893,10 @@
     // what fieldAt needs (not enumerable: keeps logs and JSON small)
     var nodes = null;
     if (mesh) {
-      var tn = new Float64Array(nInt + 1);
-      for (n = 0; n <= nInt; n++) tn[n] = tMesh(n);
       nodes = {
-        t: tn,
+        t: null, // the node times, built on the first off-grid fieldAt (meshTimes)
+        tau: mesh.tau,
+        J: J,
         u: uI.subarray(0, nInt + 1),
         v: vI.subarray(0, nInt + 1),
         f: gl.subarray(0, nInt + 1),
@@ -865,6 +943,7 @@
     var pv = res._private;
     var nd = pv.nodes,
       d = pv.derived;
+    if (nd.t === null) nd.t = meshTimes(nd.tau, nd.J, nd.u.length - 1);
     var tn = nd.t;
     var last = tn.length - 1;
     var j = searchRight(tn, tq, tn.length) - 1;
