@@ -490,6 +490,11 @@
                                           h("div", { class: "il-inputs" }, [control])]);
   }
 
+  /** A control row across all the columns of the controls. */
+  function wide(row) { row.classList.add("il-wide"); return row; }
+  /** A control row with its label above the control. */
+  function stacked(row) { row.classList.add("il-stack"); return row; }
+
   // ------------------------------------------------------------------ charts (uPlot)
   function uplot() {
     var U = root.uPlot;
@@ -880,8 +885,9 @@
     this.boxA = h("div", { class: "il-plot", "data-plot": "accel" });
     this.readout = h("div", { class: "il-readout" });
     el.appendChild(h("div", { class: "il-controls" }, [
-      h("div", { class: "il-col" }, [controlRow("paper's case", this.preset), this.rows.mu.row, this.rows.K.row]),
-      h("div", { class: "il-col" }, [controlRow("method", this.methodSel), this.rows.zeta.row, this.rows.V.row,
+      wide(controlRow("paper's case", this.preset)),
+      h("div", { class: "il-col" }, [this.rows.mu.row, this.rows.K.row, controlRow("method", this.methodSel)]),
+      h("div", { class: "il-col" }, [this.rows.zeta.row, this.rows.V.row,
                                      h("div", { class: "il-row" }, [h("span", { class: "il-label", text: "overlay" }), h("div", { class: "il-inputs" }, [exactLabel])])])
     ]));
     el.appendChild(this.msgs);
@@ -1015,7 +1021,7 @@
 
   ExplorerView.prototype.readoutHtml = function () {
     var r = this.result, p = r.params, rig = this.rigid, ex = this.ex;
-    var cols = ["finite differences (" + r.method + ", dt = " + fmt(r.dt) + ")"];
+    var cols = ["finite differences<br><span class='il-sub'>" + esc(r.method) + ", dt = " + fmt(r.dt) + "</span>"];
     if (ex) cols.push("exact");
     cols.push("rigid body");
     var rows = [
@@ -1031,7 +1037,7 @@
     rows[0][1].push(rig.duration !== null ? fmt(rig.duration) : "never rebounds (α ≥ 1)");
     rows[1][1].push(rig.peak ? fmt(Math.abs(rig.peak.value) / p.V) + " at t = " + fmt(rig.peak.t) : "–");
     rows[2][1].push("(no fluid)");
-    var head = "<tr><th></th>" + cols.map(function (c) { return "<th>" + esc(c) + "</th>"; }).join("") + "</tr>";
+    var head = "<tr><th></th>" + cols.map(function (c) { return "<th>" + c + "</th>"; }).join("") + "</tr>";
     var body = rows.map(function (row) {
       return "<tr><th scope='row'>" + row[0] + "</th>" + row[1].map(function (v) { return "<td>" + v + "</td>"; }).join("") + "</tr>";
     }).join("");
@@ -1117,7 +1123,7 @@
       self.presetSel.push(sel);
       return h("div", { class: "il-col" }, [
         h("div", { class: "il-case-title", style: "color:" + (i ? COLORS.case2 : COLORS.case1), text: self.labels[i] }),
-        controlRow("paper's case", sel), self.rows["mu" + sfx].row, self.rows["K" + sfx].row, self.rows["zeta" + sfx].row
+        stacked(controlRow("paper's case", sel)), self.rows["mu" + sfx].row, self.rows["K" + sfx].row, self.rows["zeta" + sfx].row
       ]);
     });
     this.msgs = messageBox();
@@ -1151,7 +1157,11 @@
       draw: function (u) { self.drawCurves(u, "A"); }
     });
     this.chartS = new Chart(this.boxS, {
-      height: 396, heightFor: function (w) { return Math.round(Math.min(396, Math.max(260, 0.8 * w))); },
+      height: 396, heightFor: function (w) {
+        // beside the curves: as tall as they are; below them (a narrow column): squarer
+        var stacked = w > 0.6 * (self.el.clientWidth || w);
+        return stacked ? Math.round(Math.min(396, Math.max(260, 0.8 * w))) : 396;
+      },
       cursor: false, xLabel: "peak |A/V| (acceleration)", yLabel: "most negative P(0,t)/V",
       xRange: function () { return [0, self.planeX || 1]; },
       yRange: function () { return [self.planeY || -1, 0]; },
@@ -1370,8 +1380,9 @@
     this.profTitle = h("div", { class: "il-plot-title" });
     this.readout = h("div", { class: "il-readout" });
     el.appendChild(h("div", { class: "il-controls" }, [
-      h("div", { class: "il-col" }, [controlRow("paper's case", this.preset), this.rows.mu.row]),
-      h("div", { class: "il-col" }, [this.rows.K.row, this.rows.zeta.row])
+      wide(controlRow("paper's case", this.preset)),
+      h("div", { class: "il-col" }, [this.rows.mu.row, this.rows.K.row]),
+      h("div", { class: "il-col" }, [this.rows.zeta.row])
     ]));
     var tId = nextId("time");
     this.timeRange.id = tId;
