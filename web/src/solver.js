@@ -31,6 +31,17 @@
   var DEFAULT_T_MAX = 6000;
   var METHODS = ["fd-hermite", "fd-improved"];
   var DT_RTOL = 1e-9;
+  // The library's supported ranges (impactlab.params.SUPPORTED, closed): they keep every
+  // product and square the solvers form inside the normal float64 range. mu > 0, K > 0,
+  // zeta >= 0, V > 0 within them.
+  var SUPPORTED = {
+    mu: [1e-30, 1e30],
+    K: [1e-30, 1e30],
+    zeta: [0.0, 1e30],
+    V: [1e-100, 1e100],
+  };
+  // Most (sub)steps one solve may take (impactlab.fd MAX_STEPS).
+  var MAX_STEPS = 1000000;
   // fd-hermite mesh design (Python: _RING_PHASE_PER_DT, _MAX_EXTRA_FACTOR)
   var RING_PHASE_PER_DT = 100.0;
   var MAX_EXTRA_FACTOR = 4;
@@ -66,8 +77,10 @@
 
   /**
    * Check the dimensionless parameters (paper eq. (5)) and return a plain copy
-   * {mu, K, zeta, V}. mu > 0, K > 0, zeta >= 0, V > 0 (V defaults to 1 when absent),
-   * all finite numbers. Throws an Error naming the parameter and its allowed range.
+   * {mu, K, zeta, V}: finite numbers, mu > 0, K > 0, zeta >= 0, V > 0 (V defaults to 1
+   * when absent), within the library's supported ranges (impactlab.params.SUPPORTED):
+   * 1e-30 <= mu, K <= 1e30, 0 <= zeta <= 1e30, 1e-100 <= V <= 1e100. Throws an Error
+   * naming the parameter and its allowed range.
    */
   function checkParams(params) {
     if (params === null || typeof params !== "object") {
@@ -80,12 +93,26 @@
       }
     }
     var V = params.V === undefined ? 1.0 : params.V;
-    return {
-      mu: checkReal("mu", params.mu, 0.0, true, null, "mu > 0"),
-      K: checkReal("K", params.K, 0.0, true, null, "K > 0"),
-      zeta: checkReal("zeta", params.zeta, 0.0, false, null, "zeta >= 0"),
-      V: checkReal("V", V, 0.0, true, null, "V > 0"),
-    };
+    var out = {};
+    for (var name in SUPPORTED) {
+      var lo = SUPPORTED[name][0],
+        hi = SUPPORTED[name][1];
+      var allowed = fmtG(lo) + " <= " + name + " <= " + fmtG(hi);
+      out[name] = checkReal(name, name === "V" ? V : params[name], lo, false, hi, allowed);
+    }
+    return out;
+  }
+
+  // Python's format(x, "g") for the range bounds: 1e-30, 0, 1e+30
+  function fmtG(x) {
+    if (x === 0) return "0";
+    var e = Math.floor(Math.log10(Math.abs(x)));
+    if (e < -4 || e >= 6) {
+      var m = x / Math.pow(10, e);
+      return (m === 1 ? "" : String(m)) + (m === 1 ? "1" : "") + "e" + (e < 0 ? "-" : "+") +
+        (Math.abs(e) < 10 ? "0" : "") + Math.abs(e);
+    }
+    return String(x);
   }
 
   // Derived groups exactly as impactlab.params.Params computes them.
@@ -121,8 +148,8 @@
       throw new Error("dt must divide 1/2 into a whole number of cells (" + allowed +
         "); got dt=" + repr(dt) + ", for which 1/(2 dt) = " + mReal.toPrecision(12));
     }
-    if (M > 5000000) {
-      throw new Error("dt must be at least 1e-7 (" + allowed + "), got dt=" + repr(dt));
+    if (M > 500000) {
+      throw new Error("dt must be at least 1e-6 (" + allowed + "), got dt=" + repr(dt));
     }
     return M;
   }
@@ -684,6 +711,18 @@
   }
 
   // ------------------------------------------------------------------ read-out
+  // Python solve_fd's overflow check: a non-finite value is an error naming dt.
+  function checkFinite(y, method, p, dt, d) {
+    for (var i = 0; i < y.length; i++) {
+      if (!(Math.abs(y[i]) < Infinity)) {
+        throw new Error(method + ": the solution overflowed for mu=" + fmtG(p.mu) + ", K=" +
+          fmtG(p.K) + ", zeta=" + fmtG(p.zeta) + " at dt=" + fmtG(dt) + " (Omega dt = " +
+          (d.Omega * dt).toPrecision(3) + ", (zeta Omega + mu) dt = " +
+          (d.beta * dt).toPrecision(3) + "); use a smaller dt");
+      }
+    }
+  }
+
   // first n in 1..nLast with u[n] <= 0, or 0
   function firstNonPositive(u, nLast) {
     for (var n = 1; n <= nLast; n++) if (u[n] <= 0.0) return n;
@@ -817,31 +856,45 @@
     var tMax = opts.tMax === undefined ? DEFAULT_T_MAX : opts.tMax;
     checkReal("tMax", tMax, 0.0, true, 1e6, "0 < tMax <= 1e6");
     var nmax = Math.max(1, Math.ceil(tMax * twoM - 1e-9));
-    if (nmax > 50000000) {
-      throw new Error("tMax divided by dt must be at most 5e7 steps, got " + nmax + " steps");
-    }
     var d = derived(p);
 
-    var J, st, nEnd, mesh = null;
+    var J, st, nEnd, coefs, mesh = null;
     if (method === "fd-hermite") {
       mesh = hermiteMesh(d, M, designTime(d, nmax / twoM));
       J = mesh.tau.length - 1;
-      var coefs = hermiteCoefficients(d, mesh.tau);
-      st = new Store(J, initialCapacity(d, tMax, J), true);
-      nEnd = runHermite(d, M, nmax, st, mesh, coefs);
+      coefs = hermiteCoefficients(d, mesh.tau);
     } else {
       J = twoM;
-      st = new Store(J, initialCapacity(d, tMax, J), false);
-      nEnd = runImproved(d, M, nmax, st);
+    }
+    // the work budget, as Python's: at most MAX_STEPS (sub)steps; a solve that has not
+    // ended by then is an error, not a shorter result
+    var nRun = Math.min(nmax, Math.floor((MAX_STEPS * twoM) / J));
+    var cap = initialCapacity(d, Math.min(tMax, nRun / twoM), J);
+    if (mesh) {
+      checkFinite(coefs.table, method, p, dt, d);
+      st = new Store(J, cap, true);
+      nEnd = runHermite(d, M, nRun, st, mesh, coefs);
+    } else {
+      st = new Store(J, cap, false);
+      nEnd = runImproved(d, M, nRun, st);
     }
     var nInt = nEnd; // last mesh node
     var uI = st.u,
       vI = st.v,
       gl = st.gl;
+    checkFinite(uI.subarray(0, nInt + 1), method, p, dt, d);
+    checkFinite(vI.subarray(0, nInt + 1), method, p, dt, d);
+    checkFinite(gl.subarray(0, nInt + 1 + J), method, p, dt, d);
     // rebound: first mesh node n >= 1 with u <= 0, then the Hermite root in that step
     var contactEnded = false,
       tContact = 0.0;
     var nHit = firstNonPositive(uI, nInt);
+    if (nRun < nmax && nHit === 0) {
+      throw new Error("dt=" + fmtG(dt) + ": reaching t = " + fmtG(nmax / twoM) + " takes about " +
+        Math.round((nmax * J) / twoM).toLocaleString("en-US") + (mesh ? " substeps" : " steps") +
+        ", more than the limit of " + MAX_STEPS.toLocaleString("en-US") +
+        " per solve (not ended by t = " + fmtG(nRun / twoM) + "; use a larger dt)");
+    }
     if (nHit > 0) {
       var t0 = meshTime(mesh, J, twoM, nHit - 1);
       var h = meshTime(mesh, J, twoM, nHit) - t0;

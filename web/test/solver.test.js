@@ -188,12 +188,22 @@ test("checkParams names the parameter and its range", () => {
   const good = { mu: 0.5, K: 0.01, zeta: 0.5, V: 1 };
   assert.deepEqual(solver.checkParams(good), good);
   assert.equal(solver.checkParams({ mu: 0.5, K: 0.01, zeta: 0 }).V, 1);
+  // the library's supported ranges (impactlab.params.SUPPORTED), named in the message
+  const MU = "1e-30 <= mu <= 1e\\+30", KR = "1e-30 <= K <= 1e\\+30";
+  const ZE = "0 <= zeta <= 1e\\+30", VR = "1e-100 <= V <= 1e\\+100";
+  const re = (s) => new RegExp(s);
   const bad = [
-    ["mu", 0, /mu.*mu > 0/], ["mu", -1, /mu.*mu > 0/], ["mu", NaN, /mu.*finite.*mu > 0/],
-    ["mu", Infinity, /mu.*finite/], ["mu", "0.5", /mu.*finite/],
-    ["K", 0, /K.*K > 0/], ["K", -1e-3, /K.*K > 0/], ["K", null, /K.*finite/],
-    ["zeta", -0.1, /zeta.*zeta >= 0/], ["zeta", NaN, /zeta.*finite/],
-    ["V", 0, /V.*V > 0/], ["V", -Infinity, /V.*finite/], ["V", true, /V.*finite/],
+    ["mu", 0, re(`mu must satisfy ${MU}, got 0$`)], ["mu", -1, re(`mu must satisfy ${MU}`)],
+    ["mu", 1e31, re(`mu must satisfy ${MU}`)], ["mu", 1e-31, re(`mu must satisfy ${MU}`)],
+    ["mu", NaN, re(`mu must be a finite real number \\(${MU}\\), got NaN$`)],
+    ["mu", Infinity, re(`mu must be a finite real number \\(${MU}\\)`)],
+    ["mu", "0.5", re(`mu must be a finite real number \\(${MU}\\)`)],
+    ["K", 0, re(`K must satisfy ${KR}`)], ["K", -1e-3, re(`K must satisfy ${KR}`)],
+    ["K", null, re(`K must be a finite real number \\(${KR}\\)`)],
+    ["zeta", -0.1, re(`zeta must satisfy ${ZE}`)], ["zeta", NaN, re(`zeta must be a finite`)],
+    ["V", 0, re(`V must satisfy ${VR}`)], ["V", 1e-101, re(`V must satisfy ${VR}`)],
+    ["V", -Infinity, re(`V must be a finite real number \\(${VR}\\)`)],
+    ["V", true, re(`V must be a finite real number`)],
   ];
   for (const [name, value, re] of bad) {
     const p = Object.assign({}, good, { [name]: value });
@@ -207,6 +217,12 @@ test("checkParams names the parameter and its range", () => {
   assert.throws(() => solver.solve(good, { dt: 0.03 }), /dt must divide 1\/2/);
   assert.throws(() => solver.solve(good, { dt: 0 }), /dt must satisfy 0 < dt <= 1\/2/);
   assert.throws(() => solver.solve(good, { dt: 0.6 }), /dt/);
+  assert.throws(() => solver.solve(good, { dt: 5e-7 }), /dt must be at least 1e-6/);
+  // the work limit: a contact not ended within 1,000,000 (sub)steps is an error
+  assert.throws(() => solver.solve({ mu: 0.05, K: 1e-4, zeta: 2 }, { dt: 0.005 }),
+    /Error: dt=0.005: reaching t = 6000 takes about [\d,]+ substeps, more than the limit of 1,000,000 per solve/);
+  assert.throws(() => solver.solve({ mu: 0.05, K: 1e-4, zeta: 2 }, { dt: 0.005, method: "fd-improved" }),
+    /reaching t = 6000 takes about 1,200,000 steps/);
   assert.throws(() => solver.solve(good, { method: "fd-paper" }), /method must be one of fd-hermite, fd-improved/);
   assert.throws(() => solver.solve(good, { tMax: -1 }), /tMax must satisfy 0 < tMax <= 1e6/);
   assert.throws(() => solver.solve(good, { tMax: NaN }), /tMax/);
