@@ -18,9 +18,13 @@
  * container ODE with the forcing g(t-1) replaced by its Hermite cubic (values and
  * one-sided slopes at both ends), on the mesh that refines the steps after each arrival
  * t = n (Python's hermite_mesh). Every formula, operation order included, follows the
- * Python code so that the two agree to rounding (the only differences are the last
- * bits of the small matrix products inside the 6x6 matrix exponential, which numpy
- * does with BLAS, and of exp/sin/cos).
+ * Python code, and the small matrix products inside the 6x6 matrix exponential are done
+ * as numpy's BLAS does them (chains of fused multiply-adds, emulated exactly), so the
+ * step values are the same doubles as Python's wherever OpenBLAS accumulates that way
+ * (measured: bit for bit on every golden case; elsewhere they would differ in the last
+ * bits of the coefficients: with plain sums instead, u_tt differed by up to 5e-11 of
+ * its scale, P(0,t) by 2e-11, u and u_t by 1.5e-12, over the golden cases). The rigid
+ * body and the off-grid field use exp, sin, cos, whose last bits may differ.
  */
 (function (root) {
   "use strict";
@@ -826,14 +830,21 @@
 
   // ------------------------------------------------------------------ solve
   /**
-   * Solve the model by finite differences (Python solve_fd with the default stop at
-   * the rebound, max_time = tMax).
+   * Solve the model by finite differences: Python's solve_fd(params, method, dt,
+   * max_time=tMax), which stops at the first step with u <= 0 (the rebound).
    *
-   * @param params {mu, K, zeta, V}
-   * @param options {method: "fd-hermite" (default) | "fd-improved", dt: 0.01,
-   *                 tMax: DEFAULT_T_MAX}
-   * @returns {t, u, v, a, P0, g, contactEnded, contactDuration, tStop, p0Min, p0Max,
-   *           accelPeak, nSteps, method, dt, params, stopReason, nSubsteps}
+   * @param params {mu, K, zeta, V} (checkParams)
+   * @param options {method: "fd-hermite" (default) | "fd-improved", dt: 0.01 (1/(2 dt)
+   *                 a whole number), tMax: DEFAULT_T_MAX (0 < tMax <= 1e6)}
+   * @returns {t, u, v, a, P0, g: Float64Array of the step values (t_n = n dt; u, u_t,
+   *           u_tt, P(0,t), g = u_t + P(0,t)); contactEnded; contactDuration (the root
+   *           of u's cubic Hermite interpolant in the last step, null if not ended);
+   *           tStop (contactDuration, else the last step time); p0Min, p0Max, accelPeak:
+   *           {t, value (signed), index} over the contact, parabola-refined as
+   *           FDSolution._extremum; nSteps; method; dt (exactly 1/(2M)); params;
+   *           stopReason ("rebound" | "max_time"); nSubsteps (mesh nodes, fd-hermite)}
+   * @throws Error naming the parameter or option and its allowed range; the work limit
+   *         (MAX_STEPS substeps without a rebound) and an overflow are errors naming dt.
    */
   function solve(params, options) {
     var p = checkParams(params);
