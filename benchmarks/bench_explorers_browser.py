@@ -87,8 +87,7 @@ def main() -> int:
         failed = False
         for name, params, target in CASES:
             page.evaluate("(p) => window.handles.explorer.setParams(p)", params)
-            base = page.evaluate(
-                "() => parseInt(document.querySelector(\"#explorer input[data-param='zeta']\").value)")
+            base = int(page.eval_on_selector("#explorer input[data-param='zeta']", "e => e.value"))
             work, lat, tc = [], [], None
             for i in range(args.warmup + args.changes):
                 pos = base + (1 if i % 2 == 0 else 0)

@@ -895,7 +895,9 @@
     el.appendChild(this.boxP);
     el.appendChild(this.boxA);
     el.appendChild(this.readout);
-    el.appendChild(copyLinkControl(function () { return self.hashValues(); }, this));
+    // the link carries the state in the page's hash: only where the page's URL is this
+    // page's (the book, the demo), not in a notebook
+    if (o.useHash) el.appendChild(copyLinkControl(function () { return self.hashValues(); }, this));
 
     var xr = function () { return [0, self.xMax || 1]; };
     this.chartP = new Chart(this.boxP, {
@@ -1142,7 +1144,9 @@
       h("div", { class: "il-cmp-plane" }, [h("div", { class: "il-plot-title", text: "lower is a worse contrecoup pressure" }), this.boxS])
     ]));
     el.appendChild(this.readout);
-    el.appendChild(copyLinkControl(function () { return self.hashValues(); }, this));
+    // the link carries the state in the page's hash: only where the page's URL is this
+    // page's (the book, the demo), not in a notebook
+    if (o.useHash) el.appendChild(copyLinkControl(function () { return self.hashValues(); }, this));
 
     var xr = function () { return [0, self.xMax || 1]; };
     var sync = nextId("sync");
@@ -1612,9 +1616,10 @@
    *   presets: {name: {mu, K, zeta}}, the paper's cases (generated from impactlab.presets).
    *   exact: {presetName: {t, P0, a, u, contact_duration, p0_min, t_p0_min, accel_peak,
    *           t_accel_peak}} in P/V and A/V (may be empty).
-   *   useHash: read the parameters from location.hash at mount and on hashchange, and let
-   *           "copy link" write them there (explorer: mu, K, zeta, V, method; comparison:
-   *           mu1 ... zeta2).
+   *   useHash: read the parameters from location.hash at mount and on hashchange, and show
+   *           a "copy link" control that writes them there (explorer: mu, K, zeta, V,
+   *           method; comparison: mu1 ... zeta2; the field view has no hash keys). Without
+   *           it (a notebook) there is no copy link control.
    *   onChange: function(state) called after every recompute (state as getState()).
    *   spec: {mu: {lo, hi}, ...} overrides of the slider ranges.
    *   method: "fd-hermite" (default) or "fd-improved" (explorer, comparison).
