@@ -18,7 +18,6 @@ import pytest
 from impactlab import Params
 from impactlab.exact import solve_exact
 from impactlab.fd import solve_fd
-from impactlab.params import DEFAULT_T_MAX
 from impactlab.presets import PRESETS
 from impactlab.widgets import (
     LIVE_DT,
@@ -130,7 +129,7 @@ def test_bundle_has_the_widget_and_the_static_html(explorer) -> None:
     assert opts["preset"] == "fig6"
     assert opts["presets"] == {n: {"mu": p.mu, "K": p.K, "zeta": p.zeta}
                                for n, p in PRESETS.items()}
-    assert opts["spec"]["dt"] == LIVE_DT and opts["spec"]["tMax"] == DEFAULT_T_MAX
+    assert opts["spec"] == {k: {"lo": lo, "hi": hi} for k, (lo, hi) in RANGES.items()}
     assert "exact" not in opts  # inlined packed, expanded by the script
     assert set(parts["packed"]["sets"]) == set(PRESETS)
 
@@ -149,7 +148,7 @@ def test_comparison_and_field_bundles() -> None:
     assert parts["opts"]["params"] == {"mu1": 0.5, "K1": 0.1, "zeta1": 0.5,
                                        "mu2": 5.0, "K2": 0.01, "zeta2": 0.5}
     assert parts["opts"]["labels"] == ["stiff", "heavy"]
-    assert parts["opts"]["preset"] == ["fig8a", "fig8b"]
+    assert parts["opts"]["presetsPicked"] == ["fig8a", "fig8b"]
     field = _html_parts(FieldView("fig4")._repr_html_())
     assert field["kind"] == "field" and field["packed"] is None
     assert field["opts"]["useHash"] is False  # the URL hash belongs to the explorer
@@ -173,6 +172,13 @@ def test_esm_is_the_book_front_end_plus_render() -> None:
     css = Explorer("fig4")._css
     for path in frontend.script_files()["css"]:
         assert path.read_text(encoding="utf-8") in css
+
+
+def test_live_dt_is_the_pages() -> None:
+    """solution() solves at the step the page uses (explorers.js: ``var DT = ...``)."""
+    js = (frontend.web_dir() / "src" / "explorers.js").read_text(encoding="utf-8")
+    m = re.search(r"^\s*var DT = ([0-9.eE+-]+);", js, re.M)
+    assert m and float(m.group(1)) == LIVE_DT
 
 
 def test_missing_front_end_is_a_clear_error(monkeypatch, tmp_path) -> None:

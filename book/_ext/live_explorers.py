@@ -15,8 +15,8 @@ output: a ``<div data-impactlab-explorer=...>`` and a classic inline script that
   book shows the ``text/html`` view (``nb_mime_priority_overrides``), and the html
   widget manager would otherwise try to load the ``anywidget`` module from a CDN. If no
   other widget is left, the page loads no widget manager at all;
-* provides the role ``{repository}`` (a link to ``repository.url`` of ``_config.yml``,
-  i.e. ``html_theme_options["repository_url"]``), for the chapters' ``make lab`` hint.
+* provides the role ``{repository}``: a link to ``impactlab_repository_url`` (set in
+  ``_config.yml``), for the chapters' ``make lab`` hint.
 """
 
 from __future__ import annotations
@@ -106,10 +106,10 @@ def _page_context(app: Any, pagename: str, templatename: str, context: dict,
 
 def _repository_role(name, rawtext, text, lineno, inliner, options=None, content=None):
     env = inliner.document.settings.env
-    url = env.config.html_theme_options.get("repository_url") or ""
+    url = env.config.impactlab_repository_url
     if not url:
         msg = inliner.reporter.error(
-            "{repository}: set repository.url in _config.yml", line=lineno)
+            "{repository}: set impactlab_repository_url in _config.yml", line=lineno)
         return [inliner.problematic(rawtext, rawtext, msg)], [msg]
     label = text if text and text != "-" else url
     return [nodes.reference(rawtext, label, refuri=url)], []
@@ -118,6 +118,7 @@ def _repository_role(name, rawtext, text, lineno, inliner, options=None, content
 def setup(app: Any) -> dict[str, Any]:
     # The folder holding solver.js, explorers.js, explorers.css, relative to the config.
     app.add_config_value("impactlab_web_dir", "web/src", "html")
+    app.add_config_value("impactlab_repository_url", "", "env")
     app.add_role("repository", _repository_role)
     app.connect("builder-inited", _copy_assets)
     # Before myst-nb's per-page handler (priority 500) adds the widget scripts.

@@ -105,10 +105,10 @@ function render({ model, el }) {
     useHash: false,
     onChange(state) {
       if (pushing) return;
-      let changed = false;
+      const params = (state && state.params) || {};
       for (const k of keys) {
-        const v = state && state[k];
-        if (typeof v === "number" && v !== model.get(k)) { model.set(k, v); changed = true; }
+        const v = params[k];
+        if (typeof v === "number" && v !== model.get(k)) model.set(k, v);
       }
       const root = el.querySelector("[data-impactlab-explorer]") || el;
       const readouts = {};
@@ -121,7 +121,6 @@ function render({ model, el }) {
       model.set("readouts", readouts);
       pushing = true;
       try { model.save_changes(); } finally { pushing = false; }
-      void changed;
     },
   });
   const onModel = () => {

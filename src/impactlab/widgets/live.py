@@ -48,18 +48,13 @@ __all__ = [
 RANGES = {"mu": (0.05, 10.0), "K": (1e-4, 1.0), "zeta": (0.0, 2.0), "V": (0.005, 0.1)}
 #: V of an explorer opened on a preset (the presets have V = 1: the curves are P/V, A/V).
 DEFAULT_V = 0.03
-#: The method and time step of the live curves (the page's solver; readouts are
-#: compared with :func:`impactlab.fd.solve_fd` at this dt by the browser tests).
+#: The method and time step of the live curves (the page's, ``DT`` of explorers.js, which
+#: it reports as ``data-dt``); :meth:`Explorer.solution` solves at the same step.
 LIVE_METHOD = "fd-hermite"
 LIVE_DT = 0.01
-#: What every explorer shows, given to the front end (``spec`` option of ``mount``).
-SPEC = {
-    "ranges": {k: list(v) for k, v in RANGES.items()},
-    "log": ["mu", "K"],
-    "method": LIVE_METHOD,
-    "dt": LIVE_DT,
-    "tMax": DEFAULT_T_MAX,
-}
+#: The slider ranges given to the front end (``spec`` option of ``mount``), so that the
+#: page and the Python traits check against the same box.
+SPEC = {k: {"lo": lo, "hi": hi} for k, (lo, hi) in RANGES.items()}
 
 
 def _check(name: str, value) -> float:
@@ -265,8 +260,8 @@ class Comparison(_Live):
         values = {"mu1": p1.mu, "K1": p1.K, "zeta1": p1.zeta,
                   "mu2": p2.mu, "K2": p2.K, "zeta2": p2.zeta}
         super().__init__(values, labels=list(labels),
-                         preset=[n1 or _matching_preset(p1.mu, p1.K, p1.zeta),
-                                 n2 or _matching_preset(p2.mu, p2.K, p2.zeta)])
+                         presetsPicked=[n1 or _matching_preset(p1.mu, p1.K, p1.zeta),
+                                        n2 or _matching_preset(p2.mu, p2.K, p2.zeta)])
 
     def params(self, i: int) -> Params:
         """The parameters (V = 1) of case ``i`` (1 or 2)."""

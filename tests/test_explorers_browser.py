@@ -1,0 +1,320 @@
+"""The live explorers of the built book (book/explore.html) in headless chromium.
+
+For both editions (``make book``, ``make book-student``), served over HTTP and opened
+straight from disk (file://):
+
+* each explorer is set through its URL hash (the contract of issue 10, item 6), and its
+  ``data-*`` readouts, computed by the page's JavaScript solver, are compared with the
+  Python library's ``solve_fd(params, "fd-hermite", dt=<the explorer's data-dt>)``
+  (contact duration, most negative P(0,t)/V and its time, peak |A/V| and its time, to
+  1e-9 relative);
+* every control of every explorer (sliders, number boxes, pickers, the exact-overlay
+  switch, the time slider, play, copy link) is moved programmatically and the explorer
+  must recompute (its readouts change) with no console error;
+* nothing is requested from anywhere but the local server (or, from file://, nothing
+  but files);
+* at 390 px the explorers fit the column (no horizontal overflow of the page).
+
+Screenshots go to _build/screenshots/explorers-*.png. The books must be built first
+(``make test`` builds both); an unbuilt book is a failure, not a skip.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import math
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+from test_browser import LOCAL_HOST, SCREENSHOT_DIR, browser, serve  # noqa: F401
+
+from impactlab import Params
+from impactlab.fd import solve_fd
+from impactlab.widgets import LIVE_DT
+
+ROOT = Path(__file__).resolve().parents[1]
+EDITIONS = {
+    "instructor": ROOT / "_build" / "html",
+    "student": ROOT / "_build" / "student" / "_build" / "html",
+}
+PAGE = "book/explore.html"
+MODES = ("http", "file")
+# The padded, heavily damped head of the chapter (a contact of about 1,959 time units)
+EXPLORER_HASH = {"mu": 0.2, "K": 0.002, "zeta": 1.5, "V": 0.03}
+COMPARISON_HASH = {"mu1": 0.2, "K1": 0.002, "zeta1": 1.5, "mu2": 5.0, "K2": 0.001,
+                   "zeta2": 0.05}
+READOUTS = {  # data-* attribute -> key of FDSolution.summary()
+    "contact-duration": "contact_duration",
+    "p0-min": "p0_min",
+    "t-p0-min": "t_p0_min",
+    "accel-peak": "accel_peak",
+    "t-accel-peak": "t_accel_peak",
+}
+RTOL = 1e-9
+READY = "[data-impactlab-explorer='{kind}'][data-ready='true']"
+
+
+def _html_dir(edition: str) -> Path:
+    d = EDITIONS[edition]
+    if not (d / PAGE).is_file():
+        target = "make book" if edition == "instructor" else "make book-student"
+        pytest.fail(f"{d / PAGE} is missing: run `{target}` (or `make test`) first.",
+                    pytrace=False)
+    return d
+
+
+@pytest.fixture(scope="module")
+def base_urls():
+    """(edition, mode) -> the URL of the book's root directory."""
+    with contextlib.ExitStack() as stack:
+        urls = {}
+        for edition, d in EDITIONS.items():
+            urls[(edition, "file")] = d.as_uri() + "/"
+            if (d / PAGE).is_file():
+                urls[(edition, "http")] = stack.enter_context(serve(d))
+        yield urls
+
+
+@functools.cache
+def python_summary(mu: float, K: float, zeta: float, dt: float) -> dict:
+    return solve_fd(Params(mu=mu, K=K, zeta=zeta), method="fd-hermite", dt=dt).summary()
+
+
+def _allowed(url: str, mode: str) -> bool:
+    parts = urlsplit(url)
+    if parts.scheme in {"data", "blob", "about"}:
+        return True
+    if mode == "file":
+        return parts.scheme == "file"
+    return parts.scheme in {"http", "https"} and parts.hostname == LOCAL_HOST
+
+
+class Session:
+    """One page in a fresh browser context, recording errors and off-host requests."""
+
+    def __init__(self, browser, mode: str, width: int = 1280):  # noqa: F811
+        self.errors: list[str] = []
+        self.off_host: list[str] = []
+        self.bad: list[str] = []
+        self.context = browser.new_context(viewport={"width": width, "height": 900},
+                                           service_workers="block")
+
+        def route(route) -> None:
+            if _allowed(route.request.url, mode):
+                route.continue_()
+            else:
+                self.off_host.append(route.request.url)
+                route.abort()
+
+        self.context.route("**/*", route)
+        self.page = self.context.new_page()
+        self.page.on("console", lambda m: self.errors.append(f"console: {m.text}")
+                     if m.type == "error" else None)
+        self.page.on("pageerror", lambda e: self.errors.append(f"page error: {e}"))
+        self.page.on("response", lambda r: self.bad.append(f"{r.status} {r.url}")
+                     if r.status >= 400 else None)
+        self.page.on("requestfailed", lambda r: self.errors.append(
+            f"failed: {r.url} ({r.failure})") if _allowed(r.url, mode) else None)
+
+    def open(self, url: str) -> None:
+        self.page.goto(url, wait_until="load", timeout=60_000)
+        for kind in ("explorer", "comparison", "field"):
+            self.wait_ready(kind)
+
+    def wait_ready(self, kind: str, timeout: float = 30_000) -> None:
+        self.page.wait_for_selector(READY.format(kind=kind), state="attached",
+                                    timeout=timeout)
+
+    def data(self, kind: str) -> dict:
+        return self.page.eval_on_selector(
+            f"[data-impactlab-explorer='{kind}']",
+            "el => Object.fromEntries(Array.from(el.attributes)"
+            ".filter(a => a.name.startsWith('data-')).map(a => [a.name.slice(5), a.value]))")
+
+    def check_clean(self) -> None:
+        assert not self.off_host, f"requests off the host: {self.off_host}"
+        assert not self.bad, f"HTTP errors: {self.bad}"
+        assert not self.errors, "\n".join(self.errors)
+
+    def close(self) -> None:
+        self.context.close()
+
+
+def _hash(values: dict) -> str:
+    return "#" + "&".join(f"{k}={v:g}" for k, v in values.items())
+
+
+def _compare(data: dict, suffix: str, mu: float, K: float, zeta: float) -> None:
+    # The comparison does not report its step: it solves at the page's DT, which
+    # impactlab.widgets.LIVE_DT states (tests/test_widgets.py checks the two agree).
+    dt = float(data.get("dt", LIVE_DT))
+    assert data["method"] == "fd-hermite"
+    ref = python_summary(mu, K, zeta, dt)
+    assert data[f"contact-ended{suffix}"] == "true" and ref["contact_ended"]
+    for attr, key in READOUTS.items():
+        text = data[f"{attr}{suffix}"]
+        js = float(text)
+        assert math.isclose(js, ref[key], rel_tol=RTOL, abs_tol=0.0), (
+            f"{attr}{suffix}: page {text}, Python {ref[key]!r} "
+            f"(mu={mu}, K={K}, zeta={zeta}, dt={dt})")
+        digits = len(text.lstrip("-").replace(".", "").lstrip("0"))
+        assert digits >= 12 or js == float(f"{js:.12g}"), f"{attr}{suffix}: {text} is rounded"
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("edition", list(EDITIONS))
+def test_url_sets_the_explorers_and_numbers_match_python(edition, mode, base_urls,
+                                                         browser) -> None:  # noqa: F811
+    _html_dir(edition)
+    s = Session(browser, mode)
+    try:
+        s.open(base_urls[(edition, mode)] + PAGE + _hash(EXPLORER_HASH))
+        ex = s.data("explorer")
+        for k, v in EXPLORER_HASH.items():
+            assert float(ex[k.lower()]) == v, (k, ex[k.lower()])
+        _compare(ex, "", EXPLORER_HASH["mu"], EXPLORER_HASH["K"], EXPLORER_HASH["zeta"])
+        assert float(ex["contact-duration"]) > 1900  # no 300-unit cap
+
+        s.page.goto(base_urls[(edition, mode)] + PAGE + _hash(COMPARISON_HASH),
+                    wait_until="load", timeout=60_000)
+        s.page.reload(wait_until="load")  # a new document, not just a hash change
+        s.wait_ready("comparison")
+        cmp = s.data("comparison")
+        for k, v in COMPARISON_HASH.items():
+            assert float(cmp[k.lower()]) == v, (k, cmp[k.lower()])
+        for i in (1, 2):
+            _compare(cmp, str(i), COMPARISON_HASH[f"mu{i}"], COMPARISON_HASH[f"K{i}"],
+                     COMPARISON_HASH[f"zeta{i}"])
+
+        s.wait_ready("field")
+        field = s.data("field")
+        _compare(field, "", float(field["mu"]), float(field["k"]), float(field["zeta"]))
+        SCREENSHOT_DIR.mkdir(parents=True, exist_ok=True)
+        s.page.screenshot(path=str(SCREENSHOT_DIR / f"explorers-{edition}-{mode}.png"),
+                          full_page=True)
+        s.check_clean()
+    finally:
+        s.close()
+
+
+# Move one control: set a slider to another position (input event), a number box to
+# another value (change event), a picker to another option, click a box or a button.
+_CONTROLS = """
+(root) => {
+  const out = [];
+  root.querySelectorAll('input[type=range]').forEach((el, i) => out.push(
+    {sel: 'input[type=range]', i, what: el.dataset.param || el.dataset.control || 'range'}));
+  root.querySelectorAll('input[data-param-box]').forEach((el, i) => out.push(
+    {sel: 'input[data-param-box]', i, what: 'box ' + el.dataset.paramBox}));
+  root.querySelectorAll('select').forEach((el, i) => out.push(
+    {sel: 'select', i, what: 'select ' + (el.dataset.control || i)}));
+  root.querySelectorAll('input[type=checkbox]').forEach((el, i) => out.push(
+    {sel: 'input[type=checkbox]', i, what: 'checkbox ' + (el.dataset.control || i)}));
+  root.querySelectorAll('button').forEach((el, i) => out.push(
+    {sel: 'button', i, what: 'button ' + (el.dataset.control || el.textContent.trim())}));
+  return out;
+}
+"""
+
+_MOVE = """
+([root, c]) => {
+  const el = root.querySelectorAll(c.sel)[c.i];
+  root.setAttribute('data-ready', 'false');  // the page must set it again
+  if (c.sel === 'input[type=range]') {
+    const lo = Number(el.min), hi = Number(el.max), now = Number(el.value);
+    el.value = String(now - lo > (hi - lo) / 2 ? lo + Math.round((hi - lo) / 5)
+                                                : hi - Math.round((hi - lo) / 5));
+    el.dispatchEvent(new Event('input', {bubbles: true}));
+    el.dispatchEvent(new Event('change', {bubbles: true}));
+  } else if (c.sel === 'input[data-param-box]') {
+    const key = el.dataset.paramBox.replace(/[12]$/, '');
+    const values = {mu: ['0.3', '3'], K: ['0.003', '0.05'], zeta: ['0.2', '1.2'],
+                    V: ['0.02', '0.07']}[key];
+    el.value = el.value === values[0] ? values[1] : values[0];
+    el.dispatchEvent(new Event('change', {bubbles: true}));
+  } else if (c.sel === 'select') {
+    const opts = Array.from(el.options).map((o) => o.value).filter((v) => v !== el.value && v);
+    el.value = opts.includes('fig7') ? 'fig7' : opts[opts.length - 1];
+    el.dispatchEvent(new Event('change', {bubbles: true}));
+  } else {
+    el.click();
+  }
+  return c.what;
+}
+"""
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("edition", list(EDITIONS))
+def test_every_control_recomputes(edition, mode, base_urls, browser) -> None:  # noqa: F811
+    _html_dir(edition)
+    s = Session(browser, mode)
+    try:
+        s.open(base_urls[(edition, mode)] + PAGE)
+        moved = []
+        for kind in ("explorer", "comparison", "field"):
+            root = s.page.query_selector(f"[data-impactlab-explorer='{kind}']")
+            controls = s.page.evaluate(_CONTROLS, root)
+            assert len(controls) >= 5, (kind, controls)
+            for c in controls:
+                before = s.data(kind)
+                what = s.page.evaluate(_MOVE, [root, c])
+                if what.endswith("copy-link"):
+                    s.page.wait_for_function(
+                        "(k) => location.hash.includes(k)",
+                        arg="mu1=" if kind == "comparison" else "mu=", timeout=10_000)
+                    root.evaluate("el => el.setAttribute('data-ready', 'true')")
+                    moved.append(f"{kind}: {what}")
+                    continue
+                try:
+                    s.wait_ready(kind, timeout=15_000)
+                except Exception as err:
+                    raise AssertionError(f"{kind}: after moving {what} the explorer did not "
+                                         f"set data-ready='true' again") from err
+                if what.endswith("play"):
+                    s.page.wait_for_function(
+                        "([el, t]) => el.dataset.t !== t", arg=[root, before["t"]],
+                        timeout=10_000)
+                    s.page.evaluate("([r, i]) => r.querySelectorAll('button')[i].click()",
+                                    [root, c["i"]])  # pause
+                    s.page.wait_for_function(
+                        "([r, i]) => r.querySelectorAll('button')[i].getAttribute("
+                        "'aria-label') === 'play'", arg=[root, c["i"]], timeout=10_000)
+                after = s.data(kind)
+                changed = {k for k in after if k not in ("ready", "update-ms")
+                           and after.get(k) != before.get(k)}
+                assert changed, f"{kind}: moving {what} changed nothing"
+                moved.append(f"{kind}: {what}")
+                assert not s.errors, f"after {kind} {what}: " + "\n".join(s.errors)
+        assert any("play" in m for m in moved) and any("exact" in m for m in moved)
+        s.check_clean()
+    finally:
+        s.close()
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("edition", list(EDITIONS))
+def test_explorers_fit_a_phone(edition, mode, base_urls, browser) -> None:  # noqa: F811
+    _html_dir(edition)
+    s = Session(browser, mode, width=390)
+    try:
+        s.open(base_urls[(edition, mode)] + PAGE)
+        widths = s.page.evaluate(
+            "() => [document.documentElement.scrollWidth, window.innerWidth, "
+            "Array.from(document.querySelectorAll('[data-impactlab-explorer]')).map("
+            "(e) => [e.dataset.impactlabExplorer, e.getBoundingClientRect().right,"
+            " e.scrollWidth, e.clientWidth])]")
+        page_width, inner, roots = widths
+        assert page_width <= inner, f"the page scrolls sideways: {page_width} > {inner}"
+        for kind, right, scroll_w, client_w in roots:
+            assert right <= inner + 0.5, f"{kind} sticks out: right edge {right} > {inner}"
+            assert scroll_w <= client_w, f"{kind} overflows: {scroll_w} > {client_w}"
+        for kind in ("explorer", "comparison", "field"):
+            el = s.page.query_selector(f"[data-impactlab-explorer='{kind}']")
+            el.scroll_into_view_if_needed()
+            el.screenshot(path=str(SCREENSHOT_DIR / f"explorers-390-{kind}-{edition}-{mode}.png"))
+        s.check_clean()
+    finally:
+        s.close()
