@@ -128,3 +128,37 @@ def test_real_process_exit_status(entry):
                           capture_output=True, text=True, timeout=120)
     assert good.returncode == 0
     assert json.loads(good.stdout)["method"] == "exact"
+
+
+@pytest.mark.parametrize("method", ["exact", "fd-hermite"])
+def test_t_max_overrides_the_default_limit(capsys, method):
+    """--t-max 10 stops fig4 (rebound 54.5, the paper's) before the rebound."""
+    code, out, err = run(capsys, "solve", "--preset", "fig4", "--method", method,
+                         "--t-max", "10", "--json")
+    assert code == 0
+    res = json.loads(out)
+    assert res["contact_ended"] is False and res["t_max"] == 10.0
+    assert "did not end by t = 10" in err
+
+
+@pytest.mark.parametrize("argv", [
+    ["solve", "--preset", "fig4", "--at", "1", "--at=2"],
+    ["solve", "--preset", "fig4", "--V", "1", "--V", "1"],
+    ["solve", "--preset", "fig4", "--t-m", "10"],
+    ["solve", "--preset", "fig4", "--method", "exact", "--dt", "0.05"],
+])
+def test_repeated_abbreviated_or_inapplicable_options_exit_2(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_allow_past_end_summary_equals_the_plain_one(capsys):
+    code, out, _ = run(capsys, "solve", "--preset", "fig8a", "--json")
+    plain = json.loads(out)
+    code, out, _ = run(capsys, "solve", "--preset", "fig8a", "--json", "--allow-past-end",
+                       "--at", f"{plain['contact_duration'] + 5:.6f}")
+    past = json.loads(out)
+    assert code == 0
+    for key in ("contact_duration", "p0_min", "t_p0_min", "accel_peak", "t_accel_peak"):
+        assert past[key] == plain[key], key

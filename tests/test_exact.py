@@ -374,3 +374,25 @@ def test_rebound_catches_a_narrow_dip():
     assert sol.t_contact == pytest.approx(fd.t_contact, abs=1e-6)
     t = np.linspace(1e-3, sol.t_contact * (1 - 1e-9), 20001)
     assert np.all(sol.u(t) > 0)
+
+
+def test_extremes_are_over_the_contact_when_continued_past_it():
+    """stop_at_end=False continues the solution, but p0_min and accel_peak stay the
+    contact's (the continued part is mathematics, not the model)."""
+    a = solve_exact(PRESETS["fig4"])
+    b = solve_exact(PRESETS["fig4"], stop_at_end=False, t_max=90.0)
+    assert b.t_end == pytest.approx(90.0) and b.t_contact == pytest.approx(a.t_contact,
+                                                                          rel=1e-12)
+    for name in ("p0_min", "accel_peak"):
+        ea, eb = getattr(a, name), getattr(b, name)
+        assert eb.t <= b.t_contact
+        assert eb.value == pytest.approx(ea.value, rel=1e-12, abs=1e-15)
+
+
+def test_evaluate_mp_of_a_sequence_equals_one_at_a_time():
+    sol = solve_exact(PRESETS["fig8a"])
+    ts = [0.3, 2.5, 7.75, sol.t_end]
+    many = sol.evaluate_mp(ts, "P0")
+    for t, m in zip(ts, many, strict=True):
+        assert m == sol.evaluate_mp(t, "P0")
+        assert float(m) == pytest.approx(sol.P0(t), abs=1e-15)

@@ -208,8 +208,8 @@ class _Build:
 
     Work: at most ``max_pieces`` pieces; the build raises :class:`WorkLimitError`
     as soon as the pieces built so far, plus the current traversal's count for
-    each traversal still to go up to ``t_work`` (up to ``t_max`` once past
-    ``t_work`` without an end), exceed it.
+    each traversal still to go up to ``t_work`` (moved 25 % further each time it
+    is passed without an end, up to ``t_max``), exceed it.
     """
 
     MAX_HALVINGS = 30
@@ -287,8 +287,8 @@ class _Build:
                         raise WorkLimitError(n + off)
                 self.cuts.append(cut)
                 if max_pieces is not None:
-                    if n + 1 >= n_work:  # past the estimated end: the time limit counts
-                        n_work = n_max
+                    if n + 1 >= n_work:  # past the estimated end: look further ahead
+                        n_work = min(n_max, int(1.25 * n_work) + 5)
                     if len(self.t0) + len(cut) * (n_work - n - 1) > max_pieces:
                         raise WorkLimitError(n + 1)
 
@@ -481,7 +481,7 @@ class ExactSolution:
 
             t_est = estimate_end(params, t_max)
             if t_est is not None:
-                t_work = min(t_max, 1.2 * t_est + 2.0)
+                t_work = min(t_max, 1.02 * t_est + 2.0)
         self.max_pieces = MAX_PIECES if in_slider_box(params) else MAX_PIECES_OUTSIDE
         if J * math.ceil(t_work) > self.max_pieces:
             raise self._work_error(J * math.ceil(t_work), t_work, None)
@@ -523,9 +523,11 @@ class ExactSolution:
     def _work_error(self, needed, t_work, t_reached) -> WorkLimitError:
         p = self.params
         lim = self.max_pieces
-        amount = (f"{needed:,}" if needed is not None and needed < 1e7 else f"{needed:.3g}")
-        what = (f"about {amount} series pieces" if needed is not None
-                else f"more than {lim:,} series pieces (reached by t = {t_reached:.6g})")
+        if needed is None:
+            what = f"more than {lim:,} series pieces (reached by t = {t_reached:.6g})"
+        else:
+            amount = f"{needed:,}" if needed < 1e7 else f"{needed:.3g}"
+            what = f"about {amount} series pieces"
         where = ("about 10 s, 300 MB" if lim == MAX_PIECES
                  else "about 2 s outside the slider box 0.05 <= mu <= 10, 1e-4 <= K <= 1, "
                  "0 <= zeta <= 2")
@@ -699,14 +701,19 @@ class ExactSolution:
         return {"t": t_arr, **{q: self._eval(q, idx, z) for q in ("u", "v", "a", "P0")}}
 
     def evaluate_mp(self, t, quantity="P0"):
-        """One quantity at one time, in mpmath at the solution's working precision.
+        """One quantity at one time (or a list of them for a sequence of times), in
+        mpmath at the solution's working precision.
 
         Only the float64 series are kept after the build; the high-precision
-        series of the piece containing t is rebuilt (by replaying the build up
-        to it, at most one build's time) and cached.
+        series of the pieces containing the times are rebuilt (by one replay of
+        the build up to the last of them, at most one build's time) and cached.
         """
         if quantity not in QUANTITIES:
             raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
+        if np.ndim(t) > 0:  # several times: rebuild their pieces in one replay
+            _, idx, _ = self._locate(np.asarray(t, dtype=float))
+            self._series_mp(sorted({int(i) for i in idx}))
+            return [self.evaluate_mp(tt, quantity) for tt in t]
         _, idx, _ = self._locate(float(t))
         p = int(idx)
         f = self._mp_function(p, quantity)
