@@ -8,9 +8,11 @@ explorer to each case, then moves the damping slider one step up and down, 30 ti
 * work: the explorer's own time from the slider's input event handler running the solve
   (fd-hermite, dt = 0.01, to the rebound) through decimation to the charts having drawn
   (uPlot draws synchronously in ``batch``), the page's ``data-update-ms``;
-* latency: from dispatching the input event to the animation frame after the redraw (the
-  explorer throttles to one recompute per frame, so this includes waiting for the frame
-  the recompute runs in, up to 16.7 ms at 60 Hz, and the frame that shows it).
+* latency: from dispatching the input event to the first animation frame after the
+  redraw, the frame that shows it. A change after a quiet frame is drawn at once; one
+  that follows the last within a frame waits for the next animation frame (the explorer
+  recomputes at most about once per frame), so this adds up to one frame, 16.7 ms at
+  60 Hz, to the work.
 
 Targets (issue 10, item 4): median work <= 16 ms (one frame) for fig6 and fig7, <= 100 ms
 for a contact of 2,000 time units (the padded head mu = 0.2, K = 0.002, zeta = 1.5 lasts
@@ -44,19 +46,16 @@ MOVE_JS = """
 ([pos]) => new Promise(resolve => {
   const el = document.getElementById('explorer');
   const range = el.querySelector("input[data-param='zeta']");
+  const ready = () => el.getAttribute('data-ready') === 'true';
   const t0 = performance.now();
   range.value = String(pos);
   range.dispatchEvent(new Event('input', {bubbles: true}));
-  const check = () => {
-    if (el.getAttribute('data-ready') === 'true') {
-      requestAnimationFrame(() => resolve([performance.now() - t0,
-        parseFloat(el.getAttribute('data-update-ms')),
-        parseFloat(el.getAttribute('data-contact-duration'))]));
-    } else {
-      requestAnimationFrame(check);
-    }
-  };
-  requestAnimationFrame(check);
+  // the frame whose animation callbacks run after the redraw is the first to show it
+  const done = () => resolve([performance.now() - t0,
+    parseFloat(el.getAttribute('data-update-ms')),
+    parseFloat(el.getAttribute('data-contact-duration'))]);
+  const check = () => (ready() ? done() : requestAnimationFrame(check));
+  if (ready()) requestAnimationFrame(done); else requestAnimationFrame(check);
 })
 """
 

@@ -721,14 +721,23 @@
     return o;
   }
 
-  /** Solve and draw at most once per animation frame. */
+  /** Solve and draw at most about once per animation frame: a change after a quiet frame
+   * is drawn at once (so it shows in the next frame), changes that come faster (a slider
+   * being dragged) are coalesced into one recompute in the next animation frame. */
+  var FRAME_MS = 1000 / 60;
   function Scheduler(run) {
-    var pending = 0;
+    var pending = 0, lastEnd = -Infinity;
     var raf = root.requestAnimationFrame ? root.requestAnimationFrame.bind(root) : function (f) { return setTimeout(f, 0); };
     var caf = root.cancelAnimationFrame ? root.cancelAnimationFrame.bind(root) : clearTimeout;
+    var clock = root.performance || Date;
+    function go() { pending = 0; run(); lastEnd = clock.now(); }
     return {
-      request: function () { if (!pending) pending = raf(function () { pending = 0; run(); }); },
-      now: function () { if (pending) { caf(pending); pending = 0; } run(); },
+      request: function () {
+        if (pending) return;
+        if (clock.now() - lastEnd >= FRAME_MS) go();
+        else pending = raf(go);
+      },
+      now: function () { if (pending) { caf(pending); pending = 0; } go(); },
       cancel: function () { if (pending) caf(pending); pending = 0; }
     };
   }
