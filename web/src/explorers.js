@@ -1001,7 +1001,7 @@
   };
 
   ExplorerView.prototype.draw = function () {
-    var r = this.result, p = r.params, el = this.el, self = this;
+    var r = this.result, p = r.params, el = this.el;
     var items = [{ label: "finite differences", color: COLORS.fd }];
     if (this.ex) items.push({ label: "exact", color: COLORS.exact, dash: "dashed" });
     items.push({ label: "rigid body, eq. (14)", color: COLORS.rigid, dash: "dotted" },
@@ -1027,7 +1027,6 @@
     var res = resultAttrs(r, "");
     Object.keys(res).forEach(function (k) { attrs[k] = res[k]; });
     setData(el, attrs);
-    void self;
   };
 
   ExplorerView.prototype.readoutHtml = function () {
@@ -1311,11 +1310,9 @@
     this.readout.innerHTML = "<div class='il-table-wrap'><table class='il-table'>" + head + body + "</table></div>" +
       v.sentences.map(function (t) { return "<p class='il-verdict'>" + esc(t) + "</p>"; }).join("");
     var notes = this.hashErrors.map(function (m) { return { kind: "error", html: esc(m) }; });
-    var self = this;
     this.results.forEach(function (r, i) {
       if (!r.contactEnded) notes.push({ kind: "warn", html: esc(L[i]) + ": " + notEndedNote(r, rigidInfo(r.params)) });
     });
-    void self;
     setMessages(this.msgs, notes);
     var attrs = { V: this.V, method: this.method, "accel-ratio": s.accelRatio, "p0-ratio": s.p0Ratio,
                   "lower-accel": String(s.lowerAccel + 1), "pressure-not-lower": s.pressureNotLower ? "true" : "false",

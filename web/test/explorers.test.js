@@ -194,6 +194,10 @@ test("verdict: a padded head with lower acceleration and a much lower pressure",
   assert.equal(v.summary.pressureNotLower, false);
   assert.ok(v.sentences[0].endsWith("0.444 × bare's."), v.sentences[0]);
   assert.equal(v.sentences[1], "bare has 2.33 times the peak acceleration of padded, and its most negative contrecoup pressure is 2.25 times padded's.");
+  // "not lower" means at least as negative as the other's to 5 %: 0.92 is lower, 0.952 not
+  assert.equal(I.summarise([0.05, 0.1], [-0.046, -0.05]).pressureNotLower, false);
+  assert.equal(I.summarise([0.05, 0.1], [-0.0476, -0.05]).pressureNotLower, true);
+  assert.equal(I.summarise([0.1, 0.05], [-0.05, -0.046]).pressureNotLower, false);
   const w = I.verdictSentences(["a", "b"], [0.2, 0.1], [-0.05, -0.05]);
   assert.equal(w.summary.lowerAccel, 1);
   assert.ok(w.sentences[0].startsWith("b has the lower peak acceleration (0.5 × a's)"));
