@@ -102,17 +102,32 @@ the container equation (22) at n = 0 with the initial data,
 slope, i.e. (22) enforced at n = 1; ``fd-improved`` feeds that :math:`a_1` into
 its first (49) step and never uses ``a[0]``; ``fd-hermite`` uses the ODE at every
 step, so its ``a[0]`` is the exact :math:`0^+` value by construction.
+
+Limits
+------
+Every solve stops by :data:`impactlab.DEFAULT_T_MAX` (6000) unless told
+otherwise, and takes at most :data:`MAX_STEPS` (sub)steps (about 150 MB); a
+solve beyond that fails at once with a ``ValueError`` naming dt.
+
+The package
+-----------
+``inputs`` (checks, defaults, limits), ``paper`` (fd-paper), ``improved``
+(fd-improved), ``hermite`` (fd-hermite: propagator, mesh, runner), ``grid`` (the
+literal grid scheme, :func:`grid_step`, :func:`reference_grid`), ``solve``
+(:func:`solve_fd`, :func:`estimate_end`), ``solution`` (:class:`FDSolution`),
+``rates`` (convergence helpers).
 """
 
 from .grid import grid_step, reference_grid
 from .hermite import hermite_mesh, hermite_propagator
-from .inputs import METHODS, cells_per_half, default_max_time
+from .inputs import MAX_STEPS, METHODS, cells_per_half, default_max_time
 from .rates import convergence_rates, fit_order
 from .solution import FDExtremum, FDSolution
-from .solve import solve_fd
+from .solve import estimate_end, solve_fd
 
 __all__ = [
     "METHODS",
+    "MAX_STEPS",
     "FDSolution",
     "FDExtremum",
     "solve_fd",
@@ -124,4 +139,5 @@ __all__ = [
     "cells_per_half",
     "grid_step",
     "reference_grid",
+    "estimate_end",
 ]

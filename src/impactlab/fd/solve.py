@@ -136,7 +136,7 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
     max_time : float, optional
         With ``t_end=None``, give up at this time if the contact has not ended
         (``contact_ended=False``, ``stop_reason="max_time"``). Default
-        :func:`default_max_time`.
+        :data:`impactlab.DEFAULT_T_MAX` (6000, the same for every method).
     field_every : int
         With ``store_field``, keep every ``field_every``-th time level (>= 1).
     refine : bool
@@ -152,7 +152,13 @@ def solve_fd(params, method: str = "fd-improved", dt=0.01, t_end=None, store_fie
     Raises
     ------
     ValueError
-        For a bad parameter; the message names it and the allowed values.
+        For a bad parameter; the message names it and the allowed values. Also
+        when the solve would take more than :data:`~impactlab.fd.inputs.MAX_STEPS`
+        (sub)steps (the message names dt and the largest M that fits; a solve
+        that stops at the rebound is checked against the rebound time estimated
+        by :func:`estimate_end`, and the limit is enforced while it runs), when a
+        stored field would exceed :data:`~impactlab.fd.inputs.MAX_FIELD` values,
+        or when the solution overflows (instead of returning inf or NaN).
     """
     params = check_params(params)
     method = check_method(method)
