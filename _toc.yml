@@ -11,11 +11,21 @@ parts:
       - file: book/model
       - file: book/rigid
       - file: book/exact
+        sections:
+          - file: book/exact_waves
+          - file: book/exact_alternatives
       - file: book/numerics
+        sections:
+          - file: book/numerics_convergence
+          - file: book/numerics_claim
   - caption: Results
     numbered: true
     chapters:
       - file: book/results
+        sections:
+          - file: book/results_histories
+          - file: book/results_damping
+          - file: book/results_helmet
       - file: book/injury_index
       - file: book/explore
       - file: book/limits
