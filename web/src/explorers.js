@@ -890,8 +890,8 @@
 
     this.msgs = messageBox();
     this.legendBox = h("div");
-    this.boxP = h("div", { class: "il-plot", "data-plot": "p0" });
-    this.boxA = h("div", { class: "il-plot", "data-plot": "accel" });
+    this.boxP = h("div", { class: "il-plot", "data-plot": "p0", role: "img", "aria-label": "contrecoup pressure P(0,t)/V against time t; the numbers are in the table below" });
+    this.boxA = h("div", { class: "il-plot", "data-plot": "accel", role: "img", "aria-label": "container acceleration A/V against time t; the numbers are in the table below" });
     this.readout = h("div", { class: "il-readout" });
     el.appendChild(h("div", { class: "il-controls" }, [
       wide(controlRow("paper's case", this.preset)),
@@ -1137,9 +1137,9 @@
       ]);
     });
     this.msgs = messageBox();
-    this.boxP = h("div", { class: "il-plot", "data-plot": "p0" });
-    this.boxA = h("div", { class: "il-plot", "data-plot": "accel" });
-    this.boxS = h("div", { class: "il-plot", "data-plot": "plane" });
+    this.boxP = h("div", { class: "il-plot", "data-plot": "p0", role: "img", "aria-label": "contrecoup pressure P(0,t)/V against time t; the numbers are in the table below" });
+    this.boxA = h("div", { class: "il-plot", "data-plot": "accel", role: "img", "aria-label": "container acceleration A/V against time t; the numbers are in the table below" });
+    this.boxS = h("div", { class: "il-plot", "data-plot": "plane", role: "img", "aria-label": "most negative P(0,t)/V against peak |A/V|, one point per case" });
     this.readout = h("div", { class: "il-readout" });
     el.appendChild(h("div", { class: "il-controls" }, cols));
     el.appendChild(this.msgs);
@@ -1384,9 +1384,9 @@
     this.timeLabel = h("span", { class: "il-time-label" });
     this.msgs = messageBox();
     this.title = h("div", { class: "il-plot-title" });
-    this.boxH = h("div", { class: "il-plot", "data-plot": "heatmap" });
+    this.boxH = h("div", { class: "il-plot", "data-plot": "heatmap", role: "img", "aria-label": "heat map of P(x,t)/V over x and t" });
     this.cbar = h("div", { class: "il-cbar" });
-    this.boxX = h("div", { class: "il-plot", "data-plot": "profile" });
+    this.boxX = h("div", { class: "il-plot", "data-plot": "profile", role: "img", "aria-label": "profile P(x,t)/V at the time shown, with its minimum and maximum over the contact" });
     this.profTitle = h("div", { class: "il-plot-title" });
     this.readout = h("div", { class: "il-readout" });
     el.appendChild(h("div", { class: "il-controls" }, [
