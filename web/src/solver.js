@@ -491,7 +491,7 @@
     if (d.alpha < 1.0) {
       est = Math.min(tMax, 2.0 * (Math.PI / (d.omega * Math.sqrt(1.0 - d.alpha * d.alpha))) + 10.0);
     } else {
-      est = Math.min(tMax, 1000.0); // overdamped: the fluid may still end the contact
+      est = Math.min(tMax, 2000.0); // overdamped: the fluid may still end the contact
     }
     return Math.max(64, Math.ceil(est * nodesPerUnit) + 16);
   }
@@ -727,6 +727,13 @@
     }
   }
 
+  // u, u_t and g all finite at nodes 0..nLast (one pass: x * 0 is NaN for inf and NaN)
+  function historiesFinite(u, v, gl, nLast, J) {
+    var acc = 0.0;
+    for (var i = 0; i <= nLast; i++) acc += (u[i] + v[i] + gl[i + J]) * 0.0;
+    return acc === 0;
+  }
+
   // first n in 1..nLast with u[n] <= 0, or 0
   function firstNonPositive(u, nLast) {
     for (var n = 1; n <= nLast; n++) if (u[n] <= 0.0) return n;
@@ -771,25 +778,15 @@
     return best;
   }
 
-  // grid values of fd-improved (mesh = grid)
+  // grid times and P(0,t) of fd-improved (mesh = grid)
   function gatherUniform(st, J, twoM, N, out) {
-    var uI = st.u,
-      vI = st.v,
-      aI = st.a,
+    var vI = st.v,
       gl = st.gl;
     var t = out.t,
-      u = out.u,
-      v = out.v,
-      a = out.a,
-      P0 = out.P0,
-      g = out.g;
+      P0 = out.P0;
     for (var m = 0; m <= N; m++) {
       t[m] = m / twoM;
-      u[m] = uI[m];
-      v[m] = vI[m];
-      a[m] = aI[m];
       P0[m] = vI[m] - gl[m];
-      g[m] = gl[m + J];
     }
   }
 
@@ -893,9 +890,7 @@
     var uI = st.u,
       vI = st.v,
       gl = st.gl;
-    checkFinite(uI.subarray(0, nInt + 1), method, p, dt, d);
-    checkFinite(vI.subarray(0, nInt + 1), method, p, dt, d);
-    checkFinite(gl.subarray(0, nInt + 1 + J), method, p, dt, d);
+    if (!historiesFinite(uI, vI, gl, nInt, J)) checkFinite([NaN], method, p, dt, d);
     // rebound: first mesh node n >= 1 with u <= 0, then the Hermite root in that step
     var contactEnded = false,
       tContact = 0.0;
@@ -914,15 +909,27 @@
     }
     // grid outputs
     var N = mesh ? Math.floor(nInt / J) * twoM + searchLeftInt(mesh.gridIndex, nInt % J) : nInt;
-    var t = new Float64Array(N + 1),
-      u = new Float64Array(N + 1),
-      v = new Float64Array(N + 1),
-      a = new Float64Array(N + 1),
-      P0 = new Float64Array(N + 1),
-      g = new Float64Array(N + 1);
-    var out = { t: t, u: u, v: v, a: a, P0: P0, g: g };
-    if (mesh) gatherHermite(d, st, mesh.gridIndex, J, twoM, N, out);
-    else gatherUniform(st, J, twoM, N, out);
+    var out = { t: new Float64Array(N + 1), P0: new Float64Array(N + 1) };
+    if (mesh) {
+      out.u = new Float64Array(N + 1);
+      out.v = new Float64Array(N + 1);
+      out.a = new Float64Array(N + 1);
+      out.g = new Float64Array(N + 1);
+      gatherHermite(d, st, mesh.gridIndex, J, twoM, N, out);
+    } else {
+      // the grid is the mesh: u, u_t, u_tt and g are views of the histories
+      out.u = st.u.subarray(0, N + 1);
+      out.v = st.v.subarray(0, N + 1);
+      out.a = st.a.subarray(0, N + 1);
+      out.g = st.gl.subarray(J, J + N + 1);
+      gatherUniform(st, J, twoM, N, out);
+    }
+    var t = out.t,
+      u = out.u,
+      v = out.v,
+      a = out.a,
+      P0 = out.P0,
+      g = out.g;
     // extremes over the contact (Python _contact_slice)
     var nValid = N + 1;
     if (contactEnded) {
