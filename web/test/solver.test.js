@@ -80,6 +80,30 @@ test("golden: browser solver equals Python's solve_fd", async (t) => {
   assert.ok(index.cases.length >= 80, `at least 40 parameter sets x 2 methods, got ${index.cases.length}`);
   const sets = new Set(index.cases.map((c) => JSON.stringify([c.params, c.dt])));
   assert.ok(sets.size >= 40, `at least 40 parameter sets, got ${sets.size}`);
+  // what the golden set must cover (issue 10): both methods for every set, the 8 corners
+  // of the slider box, the double root mu = K = 0.05, zeta = 0 and a 1e-7 neighbour,
+  // heavy damping, contacts longer than 1,000, the presets, other step sizes
+  const has = (f) => index.cases.some(f);
+  for (const method of solver.METHODS) {
+    assert.equal(index.cases.filter((c) => c.method === method).length, index.cases.length / 2);
+    for (const mu of [0.05, 10]) for (const K of [1e-4, 1]) for (const zeta of [0, 2]) {
+      assert.ok(has((c) => c.method === method && c.params.mu === mu && c.params.K === K &&
+        c.params.zeta === zeta), `corner ${mu} ${K} ${zeta} ${method}`);
+    }
+    const dr = (c) => c.params.mu === 0.05 && c.params.K === 0.05 && c.params.zeta === 0;
+    assert.ok(has((c) => c.method === method && dr(c)), "double root");
+    assert.ok(has((c) => c.method === method && !dr(c) && c.params.zeta === 0 &&
+      Math.abs(c.params.mu - 0.05) + Math.abs(c.params.K - 0.05) <= 1.0000001e-7), "neighbour");
+    assert.ok(has((c) => c.method === method && c.params.zeta >= 1.2 && c.contact_ended), "heavy");
+    assert.ok(has((c) => c.method === method && c.contact_duration > 1000), "long contact");
+    assert.ok(has((c) => c.method === method && !c.contact_ended), "a contact not ended");
+    for (const dt of [0.02, 0.005]) assert.ok(has((c) => c.method === method && c.dt === dt));
+    for (const p of [[0.5, 0.01, 0.05], [0.5, 0.01, 0.1], [0.5, 0.01, 0.5], [5, 0.001, 0.5],
+                     [0.5, 0.1, 0.5], [5, 0.01, 0.5]]) {
+      assert.ok(has((c) => c.method === method && c.params.mu === p[0] && c.params.K === p[1] &&
+        c.params.zeta === p[2] && c.dt === 0.01), `preset ${p}`);
+    }
+  }
 
   for (const c of index.cases) {
     await t.test(`${c.name} ${c.method} dt=${c.dt}`, () => {
