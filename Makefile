@@ -52,7 +52,7 @@ BOOK_STAMP := $(BUILD_DIR)/.book.stamp
 # re-executed against the new code. Editing one chapter re-executes that chapter only.
 JUPYTER_CACHE := $(BUILD_DIR)/.jupyter_cache
 SRC_STAMP  := $(BUILD_DIR)/.src.stamp
-SRC_INPUTS := $(shell find src -name '*.py' 2>/dev/null) pyproject.toml $(CONSTRAINTS)
+SRC_INPUTS := $(shell find src instructor -name '*.py' 2>/dev/null) pyproject.toml $(CONSTRAINTS)
 # What the chapters are made of (not what the build writes: nothing generated lands in
 # book/, but bytecode and notebook checkpoints are left out all the same).
 BOOK_INPUTS := _config.yml _toc.yml \
@@ -75,8 +75,9 @@ help:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
-$(INSTALL_STAMP): pyproject.toml $(CONSTRAINTS) | $(PY)
+$(INSTALL_STAMP): pyproject.toml instructor/pyproject.toml $(CONSTRAINTS) | $(PY)
 	$(PIP) install --disable-pip-version-check -c $(CONSTRAINTS) -e '.[book,test]'
+	$(PIP) install --disable-pip-version-check -c $(CONSTRAINTS) --no-deps -e instructor/
 	touch $@
 
 install: $(INSTALL_STAMP)

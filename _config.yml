@@ -18,6 +18,7 @@ exclude_patterns:
   - "*.egg-info"
   - node_modules
   - src
+  - instructor
   - tests
   - benchmarks
   - paper
@@ -75,6 +76,7 @@ sphinx:
     no_thebe: book/_ext   # no Thebe/Binder scripts or configuration in the pages
     book_meta: book/_ext   # version, date, licence and citation in every page's footer
     live_explorers: book/_ext   # the live explorers' scripts, on their pages only
+    exercise_tools: book/_ext   # exercise metadata, self-check boxes, explorer links, index
   config:
     # Offline build: every script comes from the site itself, never from a CDN.
     # .vendor/site/ is filled by `make vendor` from the npm registry and copied to the

@@ -1,181 +1,545 @@
-"""Every exercise's answer (impactlab.exercises) against an independent check."""
+"""The book's exercises: the answer key (instructor/impactlab_instructor) against
+independent computations, the exercises' format and metadata, the self-check data, and
+that the library itself holds no answers.
 
+Each answer is checked by a computation that does not go through the code path that
+produced it: closed forms and plain arithmetic typed here, scipy integrations of the
+ODEs, the fourth-order finite differences (fd-hermite) where the key uses the exact
+solution, a brute-force HIC, or the library's reference implementation of a scheme.
+"""
+
+import difflib
+import importlib.util
+import inspect
+import json
 import math
 import re
+import shutil
+import subprocess
+import sys
+import zipfile
 from pathlib import Path
 
 import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from scipy.integrate import solve_ivp
 
 from impactlab import Params
-from impactlab import exercises as E
 from impactlab.exact import solve_exact
 from impactlab.fd import solve_fd
 from impactlab.presets import PRESETS
-from impactlab.rigid import RigidBody
+from impactlab_instructor import answers
+from impactlab_instructor.catalogue import exercises
+from impactlab_instructor.registry import labels
+from impactlab_instructor.selfcheck import accepts, box_data
 
 ROOT = Path(__file__).resolve().parents[1]
+G0 = 9.80665
 
 
+def val(label, name):
+    return answers(label)[name].value
+
+
+def hermite(p, dt=0.005):
+    return solve_fd(p, "fd-hermite", dt)
+
+
+# ---------------------------------------------------------------------------
+# model
+# ---------------------------------------------------------------------------
 def test_model_groups():
-    r = E.paper_groups()
-    # k_f = B A / l = 200 kgf/mm^2 * 200 mm^2 / 150 mm, K = 5 / k_f
-    assert r["k_f_kgf_per_mm"] == pytest.approx(200 * 200 / 150, rel=1e-12)
-    assert r["K"] == pytest.approx(5 / (200 * 200 / 150), rel=1e-12)
-    assert r["mu"] == pytest.approx(1.53 / 3.0) and r["mu_dried_skull"] == pytest.approx(5.1)
-    assert r["Omega2"] == pytest.approx(r["K"] * r["mu"])
+    # in kgf and mm throughout: k_f = B A / l, K = k / k_f (the key works in SI)
+    k_f = 200 * 150 / 130
+    assert val("ex-model-groups", "k_f") == pytest.approx(k_f, rel=1e-12)
+    assert val("ex-model-groups", "mu") == pytest.approx(1.1 / 2.6, rel=1e-12)
+    assert val("ex-model-groups", "K") == pytest.approx(3.5 / k_f, rel=1e-12)
+    assert val("ex-model-groups", "Omega2") == pytest.approx(3.5 / k_f * 1.1 / 2.6, rel=1e-12)
 
 
 def test_model_scales():
-    r = E.physical_scales(v0=5.0)
-    assert r["t_unit_ms"] == pytest.approx(1.0)  # 0.15 m / 150 m/s
-    assert r["p_unit_kPa"] == pytest.approx(1020 * 150 * 5 / 1e3)
-    fd = solve_fd(PRESETS["fig4"], "fd-hermite", 0.005)
-    assert r["contact_ms"] == pytest.approx(fd.t_contact * 1.0, rel=1e-6)
-    assert r["p0_min_kPa"] == pytest.approx(765.0 * fd.p0_min.value, rel=1e-5)
+    fd = hermite(PRESETS["fig6"])
+    t_unit_ms, p_unit_kpa = 0.13 / 150 * 1e3, 1020 * 150 * 3.5 / 1e3
+    assert val("ex-model-scales", "t_unit_ms") == pytest.approx(t_unit_ms, rel=1e-12)
+    assert val("ex-model-scales", "p_unit_kPa") == pytest.approx(p_unit_kpa, rel=1e-12)
+    assert val("ex-model-scales", "contact_ms") == pytest.approx(t_unit_ms * fd.t_contact,
+                                                                 rel=1e-6)
+    assert val("ex-model-scales", "p0_min_kPa") == pytest.approx(p_unit_kpa * fd.p0_min.value,
+                                                                 rel=1e-5)
 
 
-def test_rigid_limit_of_transfer():
-    A_limit, A_rigid, diff = E.rigid_limit_of_transfer()
+def test_model_explore_mu():
+    lo, hi = (hermite(Params(mu=m, K=0.01, zeta=0.1)) for m in (0.5, 2.0))
+    assert val("ex-model-explore-mu", "p0") == pytest.approx(hi.p0_min.value, rel=1e-5)
+    assert val("ex-model-explore-mu", "p0_ratio") == pytest.approx(
+        hi.p0_min.value / lo.p0_min.value, rel=1e-5)
+    assert val("ex-model-explore-mu", "accel_ratio") == pytest.approx(
+        hi.accel_peak.value / lo.accel_peak.value, rel=1e-5)
+
+
+# ---------------------------------------------------------------------------
+# rigid body: scipy integrations of y'' + 2 alpha omega y' + omega^2 y = 0
+# ---------------------------------------------------------------------------
+def _rigid_ivp(alpha, omega=1.0, V=1.0):
+    """Contact duration (y back to 0) and peak |y''| of the rigid body, by integration."""
+
+    def rhs(t, z):
+        return [z[1], -2 * alpha * omega * z[1] - omega**2 * z[0]]
+
+    def back(t, z):
+        return z[0]
+
+    back.terminal, back.direction = True, -1
+    r = solve_ivp(rhs, (0, 100 / omega), [0.0, V], events=back, rtol=1e-11, atol=1e-13,
+                  dense_output=True)
+    tc = float(r.t_events[0][0])
+    t = np.linspace(0, tc, 4001)
+    y, yt = r.sol(t)
+    ytt = -2 * alpha * omega * yt - omega**2 * y
+    k = int(np.argmax(np.abs(ytt)))
+    # refine the peak by a parabola through the neighbours (interior peaks)
+    if 0 < k < len(t) - 1:
+        a, b, c = np.abs(ytt[k - 1:k + 2])
+        peak = b + (a - c) ** 2 / (8 * (2 * b - a - c)) if 2 * b - a - c > 0 else b
+    else:
+        peak = abs(ytt[k])
+    return tc, float(peak), float(t[k])
+
+
+def test_rigid_best_damping_at_fixed_contact_duration():
+    alphas = np.arange(0.0, 0.62, 0.01)
+    q = np.array([np.prod(_rigid_ivp(a)[:2]) for a in alphas])
+    i = int(np.argmin(q))
+    fine = np.linspace(alphas[max(i - 1, 0)], alphas[i + 1], 41)
+    qf = np.array([np.prod(_rigid_ivp(a)[:2]) for a in fine])
+    assert abs(fine[np.argmin(qf)] - val("ex-rigid-best-damping", "alpha")) <= 0.002
+    assert val("ex-rigid-best-damping", "peak_tc") == pytest.approx(qf.min(), rel=1e-4)
+    assert q[0] == pytest.approx(math.pi, rel=1e-6)  # alpha = 0: peak omega V, t_c = pi/omega
+
+
+def test_rigid_explore():
+    p = Params(mu=0.5, K=0.02, zeta=0.5)
+    omega, alpha = math.sqrt(p.K * p.mu / (1 + p.mu)), p.zeta / math.sqrt(1 + p.mu)
+    tc, peak, t_peak = _rigid_ivp(alpha, omega)
+    assert val("ex-rigid-explore", "peak_rigid") == pytest.approx(peak, rel=1e-6)
+    assert val("ex-rigid-explore", "t_peak_rigid") == pytest.approx(t_peak, abs=0.05)
+    # the model's peak is the initial jump 2 zeta Omega V (t = 0+), checked on fd-hermite
+    fd = hermite(p)
+    assert abs(fd.accel_peak.value) == pytest.approx(2 * p.zeta * math.sqrt(p.K * p.mu),
+                                                     rel=1e-9)
+    assert val("ex-rigid-explore", "ratio") == pytest.approx(
+        2 * p.zeta * math.sqrt(p.K * p.mu) / peak, rel=1e-6)
+    for K in (0.002, 0.2):  # the ratio does not depend on K, as the solution says
+        om = math.sqrt(K * p.mu / (1 + p.mu))
+        assert 2 * p.zeta * math.sqrt(K * p.mu) / _rigid_ivp(alpha, om)[1] == pytest.approx(
+            val("ex-rigid-explore", "ratio"), rel=1e-5)
+    assert abs(val("ex-rigid-explore", "contact_diff_percent")) < 0.01
+    assert abs(100 * (tc - fd.t_contact) / fd.t_contact) < 0.01
+
+
+# ---------------------------------------------------------------------------
+# exact solution
+# ---------------------------------------------------------------------------
+def _laplace_numeric(f, s, t_end):
+    with mpmath.workdps(20):
+        return float(mpmath.quad(lambda t: mpmath.exp(-s * t) * f(float(t)),
+                                 np.linspace(0, t_end, 12).tolist()))
+
+
+def test_rigid_limit_is_the_rigid_transform():
+    from impactlab_instructor.key.exact import rigid_limit_of_transfer
+
+    A_limit, A_rigid, diff = rigid_limit_of_transfer()
     assert diff == 0
-    # A_rigid is the Laplace transform of the rigid body's y_tt: check at s = 0.7
+    # A_limit at s = 0.7 against the numerical transform of y_tt from a scipy integration
     p = Params(mu=0.5, K=0.2, zeta=0.3)
-    rb = RigidBody(p)
-    S = {str(k): k for k in A_rigid.free_symbols}
-    val = A_rigid.subs({S["s"]: sp.Rational(7, 10), S["mu"]: sp.Rational(1, 2),
+    om, al = math.sqrt(p.K * p.mu / (1 + p.mu)), p.zeta / math.sqrt(1 + p.mu)
+    r = solve_ivp(lambda t, z: [z[1], -2 * al * om * z[1] - om**2 * z[0]], (0, 120), [0, 1],
+                  rtol=1e-12, atol=1e-14, dense_output=True)
+
+    def ytt(t):
+        y, yt = r.sol(t)
+        return -2 * al * om * yt - om**2 * y
+
+    S = {str(k): k for k in A_limit.free_symbols}
+    num = A_limit.subs({S["s"]: sp.Rational(7, 10), S["mu"]: sp.Rational(1, 2),
                         S["zeta"]: sp.Rational(3, 10), S["Omega"]: sp.sqrt(sp.Rational(1, 10)),
                         S["V"]: 1})
-    with mpmath.workdps(20):
-        ref = mpmath.quad(lambda t: mpmath.exp(-0.7 * t) * rb.y_tt(float(t)),
-                          [0, 20, 60, mpmath.inf])
-    assert float(val) == pytest.approx(float(ref), rel=1e-9)
+    assert float(num) == pytest.approx(_laplace_numeric(ytt, 0.7, 120), rel=1e-7)
 
 
-def test_best_rigid_damping():
-    r = E.best_rigid_damping()
-    alphas = np.linspace(0.0, 0.6, 1201)
-    peaks = np.array([abs(RigidBody.from_alpha(a).peak_accel) for a in alphas])
-    assert abs(alphas[np.argmin(peaks)] - r["alpha"]) <= 0.001
-    assert r["peak"] == pytest.approx(abs(RigidBody.from_alpha(r["alpha"]).peak_accel), rel=1e-9)
-    assert r["peak"] < min(r["peak_at_0"], r["peak_at_half"])
+def test_first_traversal_term_is_the_dashpot_ode():
+    from impactlab_instructor.key.exact import first_traversal_transform
 
-
-def test_first_traversal_transform():
-    term, from_ode, diff = E.first_traversal_transform()
+    term, _, diff = first_traversal_transform()
     assert diff == 0
-    assert sp.simplify(term - from_ode) == 0
+    # the term at s = 0.9 against the transform of u_tt from a scipy integration of
+    # u'' + 2 (zeta Omega + mu) u' + Omega^2 u = 2 mu V, u(0) = 0, u'(0) = V
+    mu, zeta, Om, V = 0.5, 0.1, math.sqrt(0.005), 1.0
+    beta = zeta * Om + mu
+
+    def rhs(t, z):
+        return [z[1], 2 * mu * V - 2 * beta * z[1] - Om**2 * z[0]]
+
+    r = solve_ivp(rhs, (0, 200), [0, V], rtol=1e-12, atol=1e-14, dense_output=True)
+
+    def utt(t):
+        u, ut = r.sol(t)
+        return 2 * mu * V - 2 * beta * ut - Om**2 * u
+
+    S = {str(k): k for k in term.free_symbols}
+    num = term.subs({S["s"]: sp.Rational(9, 10), S["mu"]: sp.Rational(1, 2),
+                     S["zeta"]: sp.Rational(1, 10), S["Omega"]: sp.sqrt(sp.Rational(5, 1000)),
+                     S["V"]: 1})
+    assert float(num) == pytest.approx(_laplace_numeric(utt, 0.9, 200), rel=1e-7)
+
+
+def _method_of_steps(p, n_pieces):
+    """u on [0, n_pieces] by scipy, piece by piece: u_tt = 2 mu g(t-1) - 2 beta u_t -
+    Omega^2 u with g(t) = 2 u_t(t) - g(t-1), g = V for t < 0 (the traversal recursion)."""
+    mu, beta, Om2, V = p.mu, p.zeta * p.Omega + p.mu, p.Omega2, p.V
+    pieces = []
+
+    def g(t):
+        if t <= 0:  # g is continuous at 0: 2 u_t(0) - g(-1) = V
+            return V
+        k = min(int(t), len(pieces) - 1)
+        return 2 * pieces[k](t)[1] - g(t - 1)
+
+    z0 = [0.0, V]
+    for k in range(n_pieces):
+        r = solve_ivp(lambda t, z: [z[1], 2 * mu * g(t - 1) - 2 * beta * z[1] - Om2 * z[0]],
+                      (k, k + 1), z0, rtol=1e-12, atol=1e-14, dense_output=True)
+        pieces.append(r.sol)
+        z0 = list(r.y[:, -1])
+
+    def a(t):
+        k = min(int(t), n_pieces - 1)
+        u, ut = pieces[k](t)
+        return 2 * mu * g(t - 1) - 2 * beta * ut - Om2 * u
+
+    return a
 
 
 def test_slope_jumps():
-    for row in E.slope_jumps("fig5", n_max=4):
-        assert row["measured"] == pytest.approx(row["formula"], rel=1e-5)
-        assert np.sign(row["formula"]) == (-1) ** row["n"]
+    p = PRESETS["fig5"]
+    formula = 8 * p.mu * p.zeta * p.Omega * p.V
+    for n in range(1, 5):
+        assert val("ex-exact-kinks", f"jump{n}") == pytest.approx((-1) ** n * formula, rel=1e-5)
+    a = _method_of_steps(p, 3)
+    h = 1e-4
+    for n in (1, 2):
+        right = (-3 * a(n + 1e-12) + 4 * a(n + h) - a(n + 2 * h)) / (2 * h)
+        left = (3 * a(n - 1e-12) - 4 * a(n - h) + a(n - 2 * h)) / (2 * h)
+        assert right - left == pytest.approx(val("ex-exact-kinks", f"jump{n}"), rel=1e-4)
 
 
-def test_bug_hunt_finds_a_non_converging_scheme():
-    r = E.bug_hunt()
-    assert r["order_suspect"] < 0.3  # the suspect does not converge
-    assert r["order_fd_paper"] > 0.8
-    assert r["suspect"][-1] > 10 * r["fd-paper"][-1]
-    # the suspect really differs from the paper's scheme as written
+def test_traversals():
+    soft, stiff = (hermite(Params(mu=0.5, K=K, zeta=0.1)) for K in (0.01, 0.1))
+    assert val("ex-exact-explore-traversals", "t_stiff") == pytest.approx(stiff.t_contact,
+                                                                          abs=1e-5)
+    assert val("ex-exact-explore-traversals", "n_soft") == soft.t_contact // 2
+    assert val("ex-exact-explore-traversals", "n_stiff") == stiff.t_contact // 2
+
+
+# ---------------------------------------------------------------------------
+# numerics
+# ---------------------------------------------------------------------------
+def test_bug_hunt_and_its_fix():
+    from impactlab.exercise_material import suspect_solver
     from impactlab.fd import reference_grid
+    from impactlab_instructor.key.numerics import BUG_DTS, bug_hunt, fixed_solver
 
+    assert len(BUG_DTS) == 4 and all(math.isclose(a, 2 * b) for a, b in zip(BUG_DTS, BUG_DTS[1:]))
+    r = bug_hunt()
+    assert r["order_suspect"] < 0.3  # the suspect does not converge
+    assert 0.8 < r["order_fixed"] < 1.2  # the named fix restores order one
+    # the fix is the paper's scheme: the library's literal implementation of (35)-(42)
     ref = reference_grid(PRESETS["fig4"], "fd-paper", 0.05, n_steps=60)
-    sus = E.suspect_solver(PRESETS["fig4"], 0.05, 3.0)
+    fixed = fixed_solver(PRESETS["fig4"], 0.05, 3.0)
+    assert np.max(np.abs(ref["P0"] - fixed["P0"])) < 1e-12
+    sus = suspect_solver(PRESETS["fig4"], 0.05, 3.0)
     assert np.max(np.abs(ref["P0"] - sus["P0"])) > 1e-3
+    # ... and it changes exactly one line, the interior update of w, eq. (35)
+    a = inspect.getsource(suspect_solver).split('"""')[-1].splitlines()
+    b = inspect.getsource(fixed_solver).split('"""')[-1].splitlines()
+    changed = [d for d in difflib.unified_diff(a, b, lineterm="", n=0)
+               if d[:1] in "+-" and not d.startswith(("+++", "---"))]
+    assert len(changed) == 2 and all("# (35)" in d for d in changed)
+    assert val("ex-numerics-bug", "equation") == "35"
+    # the statement's facts: wrong sign at t = 0.5 from the start
+    assert val("ex-numerics-bug", "p_half_suspect") > 0 > val("ex-numerics-bug", "p_half_exact")
+    exact = solve_exact(PRESETS["fig4"], t_max=3, stop_at_end=False)
+    assert val("ex-numerics-bug", "p_half_exact") == pytest.approx(float(exact.P0(0.5)))
+
+
+def _own_error(p, method, dt, exact):
+    f = solve_fd(p, method, dt)
+    keep = f.t <= min(f.t_contact, exact.t_contact)
+    scale = max(abs(exact.p0_min.value), exact.p0_max.value)
+    return float(np.max(np.abs(f.P0[keep] - exact.P0(f.t[keep]))) / scale)
 
 
 def test_step_for_three_figures():
-    r = E.step_for_three_figures("fig4", "fd-improved")
-    dt = r["dt"]
-    exact = solve_exact(PRESETS["fig4"])
-    scale = abs(exact.p0_min.value)
-    scale = max(scale, exact.p0_max.value)
+    from impactlab_instructor.key.numerics import DT_CASE, DT_STEPS
 
-    def err(step):
-        f = solve_fd(PRESETS["fig4"], "fd-improved", step)
-        keep = f.t <= min(f.t_contact, exact.t_contact)
-        return np.max(np.abs(f.P0[keep] - exact.P0(f.t[keep]))) / scale
-
-    assert err(dt) < 5e-4
-    coarser = [d for d in r["errors"] if d > dt]
-    assert coarser and err(min(coarser)) >= 5e-4
+    dt = float(val("ex-numerics-dt", "dt"))
+    assert dt in DT_STEPS
+    exact = solve_exact(DT_CASE)
+    assert _own_error(DT_CASE, "fd-improved", dt, exact) < 5e-4
+    coarser = min(d for d in DT_STEPS if d > dt)
+    e = _own_error(DT_CASE, "fd-improved", coarser, exact)
+    assert e >= 5e-4
+    assert val("ex-numerics-dt", "err_coarser") == pytest.approx(e / 5e-4, rel=1e-6)
 
 
-def test_axis_labels_are_rebound_times():
-    rows = {r["figure"]: r for r in E.axis_labels_vs_rebound()}
-    for name in ("fig5", "fig6", "fig7"):
-        # the label is the rebound time truncated to two decimals
-        assert 0 <= rows[name]["difference"] < 0.011
-        fd = solve_fd(PRESETS[name], "fd-hermite", 0.005)
-        assert fd.t_contact == pytest.approx(rows[name]["rebound"], abs=1e-5)
-    assert abs(rows["fig8b"]["difference"]) > 1.0
+def test_hermite_order():
+    from impactlab_instructor.key.numerics import ORDER_CASE, ORDER_DTS
+
+    exact = solve_exact(ORDER_CASE)
+    errs = [_own_error(ORDER_CASE, "fd-hermite", dt, exact) for dt in ORDER_DTS]
+    slope = np.polyfit(np.log(ORDER_DTS), np.log(errs), 1)[0]
+    assert val("ex-numerics-order", "order") == pytest.approx(slope, abs=1e-6)
+    assert val("ex-numerics-order", "order_23") == pytest.approx(
+        math.log(errs[1] / errs[2]) / math.log(2), abs=1e-6)
+    assert val("ex-numerics-order", "order_23") > val("ex-numerics-order", "order_12")
 
 
+# ---------------------------------------------------------------------------
+# results
+# ---------------------------------------------------------------------------
+def test_predicted_axis_label():
+    fd = hermite(Params(mu=0.5, K=0.01, zeta=0.3))
+    assert val("ex-results-axes", "rebound") == pytest.approx(fd.t_contact, abs=1e-5)
+    assert val("ex-results-axes", "label") == pytest.approx(math.floor(fd.t_contact * 100) / 100)
+
+
+def test_same_omega():
+    a, b = (hermite(Params(mu=m, K=K, zeta=0.3)) for m, K in ((1, 0.02), (4, 0.005)))
+    assert val("ex-results-explore-omega", "accel_ratio") == pytest.approx(
+        a.accel_peak.value / b.accel_peak.value, rel=1e-5)
+    assert val("ex-results-explore-omega", "p0_ratio") == pytest.approx(
+        a.p0_min.value / b.p0_min.value, rel=1e-5)
+
+
+def test_zeta_for_target():
+    z = val("ex-results-explore-zeta", "zeta")
+    assert hermite(Params(mu=0.5, K=0.01, zeta=z)).p0_min.value == pytest.approx(-0.040,
+                                                                                abs=2e-6)
+    # the explorer's slider steps by 0.01: the two neighbouring steps bracket the target
+    lo, hi = math.floor(z * 100) / 100, math.ceil(z * 100) / 100
+    assert (hermite(Params(mu=0.5, K=0.01, zeta=lo)).p0_min.value > -0.040
+            > hermite(Params(mu=0.5, K=0.01, zeta=hi)).p0_min.value)
+
+
+# ---------------------------------------------------------------------------
+# injury index
+# ---------------------------------------------------------------------------
 def test_lower_acceleration_example():
-    r = E.lower_acceleration_example("table2")
-    ref = solve_fd(PRESETS["table2"], "fd-hermite", 0.005)
-    new = solve_fd(r["params"], "fd-hermite", 0.005)
+    from impactlab_instructor.key.injury import lower_acceleration_example
+
+    r = lower_acceleration_example("table2")
+    ref, new = hermite(PRESETS["table2"]), hermite(r["params"])
     assert abs(new.accel_peak.value) < abs(ref.accel_peak.value)
     assert new.p0_min.value < ref.p0_min.value
 
 
 def test_softer_padding():
-    rows = E.softer_padding()
-    for row in rows:
-        fd = solve_fd(Params(mu=0.5, K=row["K"], zeta=0.1), "fd-hermite", 0.005)
-        assert fd.p0_min.value == pytest.approx(row["p0"], rel=1e-4)
-        assert abs(fd.accel_peak.value) == pytest.approx(row["accel"], rel=1e-4)
-    assert all(a["accel"] > b["accel"] for a, b in zip(rows, rows[1:], strict=False))
-
-
-def test_consistency():
-    r = E.consistency()
-    B = 200 * 9.80665e6  # 200 kgf/mm^2 in Pa
-    assert r["c_implied"] == pytest.approx(math.sqrt(B / 1020.0), rel=1e-12)
-    assert r["m_rod"] == pytest.approx(1020 * 200e-6 * 0.15, rel=1e-12)
-    assert r["ratio"] > 9 and r["mu_rod"] < 0.02
-
-
-def test_cavitation_speed_uses_linearity_in_V():
-    for row in E.cavitation_speed("fig4"):
-        c, v0 = row["c"], row["v0"]
-        sol = solve_exact(PRESETS["fig4"].replace(V=v0 / c))
-        p_hat = 1020.0 * c**2 * sol.p0_min.value  # p = B P, B = rho c^2
-        assert p_hat == pytest.approx(-101325.0, rel=1e-10)
+    sols = [hermite(Params(mu=0.5, K=K, zeta=0.1)) for K in (0.01, 0.003, 0.001)]
+    assert val("ex-injury-padding", "accel_factor") == pytest.approx(
+        sols[0].accel_peak.value / sols[-1].accel_peak.value, rel=1e-4)
+    assert val("ex-injury-padding", "p0_factor") == pytest.approx(
+        sols[0].p0_min.value / sols[-1].p0_min.value, rel=1e-4)
 
 
 # ---------------------------------------------------------------------------
-# the registry and the chapters
+# limits
 # ---------------------------------------------------------------------------
-def _chapter_exercises():
-    found = {}
-    for path in sorted((ROOT / "book").glob("*.md")):
-        text = path.read_text()
-        for label in re.findall(r"```\{exercise-start\}[^\n]*\n:label: (\S+)", text):
-            found[label] = path.stem
-    return found
+def test_rod_holding_the_fluid():
+    A_m2 = 1.53 / (1020 * 0.18)
+    A_mm2 = A_m2 * 1e6
+    assert val("ex-limits-consistency", "A_cm2") == pytest.approx(A_m2 * 1e4, rel=1e-12)
+    assert val("ex-limits-consistency", "K") == pytest.approx(5 * 180 / (200 * A_mm2), rel=1e-12)
+    c = math.sqrt(200 * 9.80665e6 / 1020)
+    assert val("ex-limits-consistency", "t_unit_ms") == pytest.approx(0.18 / c * 1e3, rel=1e-12)
 
 
-def test_registry_matches_the_chapters():
-    found = _chapter_exercises()
-    reg = {row["label"]: row for row in E.exercise_table()}
-    assert len(reg) >= 12
-    assert found == {k: v["chapter"] for k, v in reg.items()}
-    kinds = {row["kind"] for row in reg.values()}
-    assert {"derive", "compute", "explore", "critique", "bug hunt"} <= kinds
+def test_cavitation_speeds():
+    pmin = hermite(PRESETS["fig7"], 0.0025).p0_min.value
+    c_bulk = math.sqrt(200 * 9.80665e6 / 1020)
+    for name, c in (("v0_paper", 150.0), ("v0_bulk", c_bulk)):
+        assert val("ex-limits-experiment", name) == pytest.approx(
+            (6280 - 101325) / (1020 * c * pmin), rel=1e-5)
+    pmin6 = hermite(Params(mu=0.5, K=0.01, zeta=0.5)).p0_min.value
+    assert val("ex-limits-explore-cavitation", "V") == pytest.approx(
+        -101325 / (1020 * 150**2 * pmin6), rel=1e-5)
 
 
-def test_every_exercise_has_a_gated_folded_solution_that_calls_the_library():
-    for path in sorted((ROOT / "book").glob("*.md")):
-        text = path.read_text()
-        labels = re.findall(r"```\{exercise-start\}[^\n]*\n:label: (\S+)", text)
-        for label in labels:
-            pattern = r"```\{solution-start\} " + re.escape(label) + r"\n(.*?)```\{solution-end\}"
-            m = re.search(pattern, text, re.S)
-            assert m, f"{path.name}: no gated solution for {label}"
-            body = m.group(1)
-            assert ":class: dropdown" in body, label
-            assert "impactlab" in body, f"{label}: the answer must be computed by the library"
+def _brute_hic(p, v0, window=0.015, dt=0.005):
+    """HIC15 by brute force over all sample pairs of an fd-hermite history."""
+    f = solve_fd(p, "fd-hermite", dt)
+    keep = f.t <= f.t_contact
+    t = f.t[keep] * 0.150 / 150.0  # s
+    a = np.abs(f.a[keep]) * (150.0 * v0 / 0.150) / G0  # g (V = 1: a is A/V)
+    C = np.concatenate([[0.0], np.cumsum(0.5 * (a[1:] + a[:-1]) * np.diff(t))])
+    best = 0.0
+    w = int(round(window / (t[1] - t[0])))
+    for i in range(len(t) - 1):
+        j = np.arange(i + 1, min(i + w, len(t) - 1) + 1)
+        d = t[j] - t[i]
+        best = max(best, float(np.max(d * ((C[j] - C[i]) / d) ** 2.5)))
+    return best, float(np.max(a))
+
+
+def test_hic_pair():
+    hic = [_brute_hic(Params(mu=m, K=0.01, zeta=0.3), 5.0) for m in (0.5, 2.0)]
+    assert val("ex-limits-hic", "hic_a") == pytest.approx(hic[0][0], rel=2e-3)
+    assert val("ex-limits-hic", "hic_b") == pytest.approx(hic[1][0], rel=2e-3)
+    assert val("ex-limits-hic", "g_b") == pytest.approx(hic[1][1], rel=1e-5)
+    assert val("ex-limits-hic", "hic_ratio") == pytest.approx(hic[1][0] / hic[0][0], rel=3e-3)
+
+
+def test_speed_for_peak_g():
+    p = PRESETS["fig6"]
+    # zeta / sqrt(1 + mu) > 1/2 here... the model's peak is the initial jump 2 zeta Omega V
+    v0 = 80 * G0 * 0.150 / (150.0 * 2 * p.zeta * p.Omega)
+    assert val("ex-limits-peak-g", "v0") == pytest.approx(v0, rel=1e-9)
+    assert val("ex-limits-peak-g", "p_kPa") == pytest.approx(
+        1020 * 150 * v0 * hermite(p).p0_min.value / 1e3, rel=1e-5)
+    assert val("ex-limits-peak-g", "hic") == pytest.approx(_brute_hic(p, v0)[0], rel=2e-3)
+
+
+# ---------------------------------------------------------------------------
+# the exercises in the chapters
+# ---------------------------------------------------------------------------
+EXERCISES = exercises(ROOT / "book")
+BY_LABEL = {e.label: e for e in EXERCISES}
+
+
+def test_enough_exercises_of_every_kind():
+    assert len(EXERCISES) >= 22
+    assert len(BY_LABEL) == len(EXERCISES), "duplicate labels"
+    kinds = [e.meta.get("kind") for e in EXERCISES]
+    assert {"derive", "compute", "explore", "critique", "bug hunt"} <= set(kinds)
+    explore = [e for e in EXERCISES if e.meta.get("kind") == "explore" and e.explorer_links]
+    assert len(explore) >= 6, [e.label for e in explore]
+    hic = [e for e in EXERCISES if re.search(r"HIC|peak g|\bin g\b|80 g", e.statement)]
+    assert len(hic) >= 2
+
+
+def test_every_exercise_has_its_metadata_hints_and_title():
+    for e in EXERCISES:
+        assert e.title, f"{e.label}: no title in its exercise-start"
+        assert set(e.meta) >= {"kind", "difficulty", "time", "objectives"}, f"{e.label}: {e.meta}"
+        assert e.meta["difficulty"] in {"1", "2", "3"}, e.label
+        assert int(e.meta["time"]) > 0, e.label
+        assert e.meta["objectives"].strip(), e.label
+        assert e.hints, f"{e.label}: no folded hint"
+        assert e.label.startswith(f"ex-{e.chapter.split('_')[0]}-"), e.label
+
+
+def test_explorer_links_are_states_the_explorers_read():
+    single = {"mu", "K", "zeta", "V"}
+    pair = {"mu1", "K1", "zeta1", "mu2", "K2", "zeta2"}
+    for e in EXERCISES:
+        for state in e.explorer_links:
+            fields = dict(kv.split("=") for kv in state.split("&"))
+            assert set(fields) in (single, pair), f"{e.label}: {state}"
+            p = {k.rstrip("12"): float(v) for k, v in fields.items()}
+            Params(mu=p["mu"], K=p["K"], zeta=p["zeta"])  # inside the supported ranges
+
+
+def test_every_exercise_has_a_gated_folded_solution_using_the_key():
+    keyed = set(labels())
+    for e in EXERCISES:
+        assert e.solution is not None, f"{e.label}: no gated solution"
+        assert ":class: dropdown" in e.solution, e.label
+        assert "impactlab_instructor" in e.solution, f"{e.label}: not computed by the key"
+        assert e.label in keyed, f"{e.label}: no answer key"
+    assert keyed <= set(BY_LABEL), f"keys without an exercise: {keyed - set(BY_LABEL)}"
+
+
+def test_numeric_and_short_answers_have_a_self_check():
+    for e in EXERCISES:
+        if e.meta.get("kind") == "derive":
+            continue
+        checkable = [n for n, a in answers(e.label).items()
+                     if isinstance(a.value, str) or a.tol is not None]
+        if e.label == "ex-injury-lower-a":  # many right answers: no single one to check
+            continue
+        assert e.selfchecks, f"{e.label}: no self-check box"
+        assert set(e.selfchecks) <= set(checkable), e.label
+
+
+def _boxes():
+    for e in EXERCISES:
+        for name in e.selfchecks:
+            yield e.label, name, answers(e.label)[name], box_data(e.label, name)
+
+
+def test_self_check_accepts_the_answer_and_rejects_beyond_the_tolerance():
+    for label, name, ans, data in _boxes():
+        if data.kind == "text":
+            assert accepts(data, ans.value) and accepts(data, f"  {ans.value.upper()} ")
+            assert not accepts(data, ans.value + "1")
+            continue
+        a, tol = ans.value, ans.tol
+        for f in (-0.99, -0.5, 0, 0.5, 0.99):
+            assert accepts(data, repr(a + f * tol)), (label, name, f)
+        assert accepts(data, ans.shown) or abs(float(ans.shown) - a) > tol, (label, name)
+        for f in (-3, -1.3, 1.3, 3):
+            assert not accepts(data, repr(a + f * tol)), (label, name, f)
+        assert not any(ans.shown in h for h in data.hashes)
+
+
+def test_the_browser_script_agrees_with_the_build():
+    node = shutil.which("node")
+    assert node, "node is needed (make test runs node --test web/test/)"
+    cases = []
+    for label, name, ans, data in _boxes():
+        spec = {"kind": data.kind, "salt": data.salt, "grid": data.grid,
+                "hashes": list(data.hashes)}
+        inputs = [ans.value] if data.kind == "text" else [
+            repr(ans.value + f * ans.tol) for f in (-0.99, 0, 0.99, -1.3, 1.3)]
+        cases.append({"spec": spec, "inputs": inputs,
+                      "expect": [accepts(data, x) for x in inputs]})
+    script = ("const S = require(process.argv[1]); const cases = JSON.parse(require('fs')"
+              ".readFileSync(0, 'utf8')); console.log(JSON.stringify(cases.map(c => "
+              "c.inputs.map(x => S.check(c.spec, x).ok))));")
+    out = subprocess.run([node, "-e", script, str(ROOT / "web" / "src" / "selfcheck.js")],
+                         input=json.dumps(cases), capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout) == [c["expect"] for c in cases]
+
+
+# ---------------------------------------------------------------------------
+# the library holds no answers
+# ---------------------------------------------------------------------------
+#: pieces of the key that must not be in the library (the fix of the bug hunt, the
+#: key's own API)
+KEY_MARKERS = ("v - v_new  # (35)", "impactlab_instructor", "def fixed_solver", "Answer(")
+
+
+def test_import_impactlab_gives_no_answers():
+    import impactlab
+
+    assert importlib.util.find_spec("impactlab.exercises") is None
+    pkg = Path(impactlab.__file__).parent
+    for f in pkg.rglob("*.py"):
+        text = f.read_text(encoding="utf-8")
+        for marker in KEY_MARKERS:
+            assert marker not in text, f"{f.relative_to(pkg)} holds {marker!r}"
+
+
+def test_the_wheel_holds_no_answers(tmp_path):
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
+                    "-q", "-w", str(tmp_path), str(ROOT)], check=True, capture_output=True)
+    (wheel,) = tmp_path.glob("impactlab-*.whl")
+    with zipfile.ZipFile(wheel) as z:
+        names = z.namelist()
+        assert not [n for n in names if "exercises" in n or "instructor" in n], names
+        for n in names:
+            if n.endswith(".py"):
+                text = z.read(n).decode()
+                assert not [m for m in KEY_MARKERS if m in text], n

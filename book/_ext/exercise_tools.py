@@ -1,0 +1,254 @@
+"""Sphinx extension: exercise metadata, self-check boxes, explorer links, the index.
+
+Directives and roles for the chapters' exercises (sphinx-exercise ``exercise-start`` /
+``exercise-end`` blocks), in both editions:
+
+``{exercise-meta} <label>``
+    Inside an exercise: ``:kind:`` (derive, compute, explore, critique, bug hunt),
+    ``:difficulty:`` (1-3), ``:time:`` (minutes), ``:objectives:`` (the chapter's
+    learning objective(s) it serves, ``;``-separated). Shown as one line in the box
+    and collected for ``{exercise-index}``.
+``{selfcheck} <label> <answer>``
+    An input box that says right or wrong within the answer's tolerance, with no
+    kernel. The page gets only a salt and hashes (``impactlab_instructor.selfcheck``,
+    computed from the instructor's key at build time) and ``web/src/selfcheck.js``.
+    ``:prompt:`` (MyST inline text) is shown before the box.
+``{explorer}`<hash>``` / ``{explorer}`text <hash>```
+    A link to the live explorers of ``explore`` at the state ``#<hash>``
+    (``mu=..&K=..&zeta=..&V=..`` or ``mu1=..&...&zeta2=..``).
+``{exercise-index}``
+    The table of every exercise with its metadata (built once all chapters are read).
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+from typing import Any
+
+from docutils import nodes
+from docutils.parsers.rst import directives
+from sphinx.util.docutils import SphinxDirective
+
+OUT_SUBDIR = "_impactlab"
+ASSETS = ("selfcheck.js", "selfcheck.css")
+MARKER = 'class="il-selfcheck"'
+KINDS = ("derive", "compute", "explore", "critique", "bug hunt")
+
+
+def _difficulty(text: str) -> int:
+    value = int(text)
+    if value not in (1, 2, 3):
+        raise ValueError("difficulty must be 1, 2 or 3")
+    return value
+
+
+def _kind(text: str) -> str:
+    return directives.choice(text.strip(), KINDS)
+
+
+class ExerciseMeta(SphinxDirective):
+    required_arguments = 1
+    option_spec = {"kind": _kind, "difficulty": _difficulty,
+                   "time": directives.positive_int, "objectives": directives.unchanged_required}
+
+    def run(self):
+        missing = [k for k in self.option_spec if k not in self.options]
+        if missing:
+            raise self.error(f"exercise-meta {self.arguments[0]}: missing :{', :'.join(missing)}:")
+        label = self.arguments[0]
+        o = self.options
+        objectives = [s.strip() for s in o["objectives"].split(";") if s.strip()]
+        env = self.env
+        if not hasattr(env, "impactlab_exercises"):
+            env.impactlab_exercises = {}
+        env.impactlab_exercises.setdefault(env.docname, []).append({
+            "label": label, "title": self._title(label), "docname": env.docname, "kind": o["kind"],
+            "difficulty": o["difficulty"], "time": o["time"], "objectives": objectives,
+            "order": len(env.impactlab_exercises.get(env.docname, [])),
+        })
+        para = nodes.paragraph(classes=["il-exmeta"])
+        para += nodes.strong(text=o["kind"].capitalize())
+        para += nodes.Text(f" · {'★' * o['difficulty']} · about {o['time']} min · serves: ")
+        for i, obj in enumerate(objectives):
+            if i:
+                para += nodes.Text("; ")
+            inline, msgs = self.state.inline_text(obj, self.lineno)
+            para.extend(inline)
+        return [para]
+
+
+def _title_from_source(directive, label):
+    text = Path(directive.env.doc2path(directive.env.docname)).read_text(encoding="utf-8")
+    m = re.search(r"```\{exercise-start\}[ \t]*(.*?)\n:label: " + re.escape(label) + r"\s", text)
+    if not m or not m.group(1).strip():
+        raise directive.error(f"exercise-meta {label}: no exercise-start with this label and "
+                              "a title before it")
+    return m.group(1).strip()
+
+
+ExerciseMeta._title = lambda self, label: _title_from_source(self, label)
+
+
+class SelfCheck(SphinxDirective):
+    required_arguments = 2
+    option_spec = {"prompt": directives.unchanged}
+
+    def run(self):
+        from impactlab_instructor.selfcheck import box_data
+
+        label, name = self.arguments
+        try:
+            data = box_data(label, name)
+        except (KeyError, ValueError) as err:
+            raise self.error(f"selfcheck: {err}") from err
+        attrs = (f'class="il-selfcheck" data-kind="{data.kind}" data-salt="{data.salt}" '
+                 f'data-hashes="{" ".join(data.hashes)}"')
+        if data.kind == "number":
+            attrs += f' data-grid="{data.grid!r}"'
+            tol = f"Accepted within ±{data.tol:g} of the answer (the check works on a grid " \
+                  f"of ±{data.tol / 4:g}, so anything more than ±{1.25 * data.tol:g} away is " \
+                  "rejected)."
+        else:
+            tol = "A short answer: case and spaces do not matter."
+        prompt = self.options.get("prompt", "Your answer:")
+        inline, msgs = self.state.inline_text(prompt, self.lineno)
+        para = nodes.paragraph(classes=["il-selfcheck-prompt"])
+        para.extend(inline)
+        field = ('<input type="text" inputmode="decimal" autocomplete="off" '
+                 'aria-label="your answer"> <button type="button">Check</button> '
+                 '<span class="il-selfcheck-verdict" aria-live="polite"></span>')
+        return [nodes.raw("", f"<div {attrs}>", format="html"), para,
+                nodes.raw("", field, format="html"),
+                nodes.raw("", f'<p class="il-selfcheck-tol">{tol}</p></div>', format="html"),
+                *msgs]
+
+
+_HASH = re.compile(r"^(?:(?P<text>.*\S)\s+)?<?(?P<hash>#?[A-Za-z0-9_=&.+\-%]+)>?$", re.S)
+
+
+def _explorer_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    m = _HASH.match(text.strip())
+    if not m or "=" not in m.group("hash"):
+        msg = inliner.reporter.error(f"{{explorer}}: give a state like mu=0.5&K=0.01, got {text!r}",
+                                     line=lineno)
+        return [inliner.problematic(rawtext, rawtext, msg)], [msg]
+    state = m.group("hash").lstrip("#")
+    label = m.group("text") or "open the explorer at this state"
+    ref = nodes.reference(rawtext, "", refuri=f"explore.html#{state}",
+                          classes=["il-explorer-link"])
+    ref += nodes.Text(label)
+    return [ref], []
+
+
+class exercise_index(nodes.General, nodes.Element):
+    pass
+
+
+class ExerciseIndex(SphinxDirective):
+    def run(self):
+        return [exercise_index("")]
+
+
+def _purge(app, env, docname):
+    if hasattr(env, "impactlab_exercises"):
+        env.impactlab_exercises.pop(docname, None)
+
+
+def _merge(app, env, docnames, other):
+    if not hasattr(env, "impactlab_exercises"):
+        env.impactlab_exercises = {}
+    for doc, rows in getattr(other, "impactlab_exercises", {}).items():
+        env.impactlab_exercises[doc] = rows
+
+
+def _title_of(env, docname):
+    title = env.titles.get(docname)
+    return title.astext() if title is not None else docname
+
+
+def _resolve_index(app, doctree, fromdocname):
+    env = app.env
+    rows_by_doc = getattr(env, "impactlab_exercises", {})
+    order = env.found_docs
+    try:
+        order = [d for d in app.env.toctree_includes.get(env.config.root_doc, [])]
+        flat = []
+
+        def walk(doc):
+            flat.append(doc)
+            for child in env.toctree_includes.get(doc, []):
+                walk(child)
+
+        walk(env.config.root_doc)
+        order = flat
+    except Exception:  # noqa: BLE001 - fall back to alphabetical order
+        order = sorted(rows_by_doc)
+    for node in list(doctree.findall(exercise_index)):
+        table = nodes.table(classes=["il-exercise-index"])
+        cols = ("exercise", "chapter", "kind", "difficulty", "time", "objectives served")
+        tgroup = nodes.tgroup(cols=len(cols))
+        table += tgroup
+        for _ in cols:
+            tgroup += nodes.colspec(colwidth=1)
+        head = nodes.thead()
+        tgroup += head
+        row = nodes.row()
+        for c in cols:
+            row += nodes.entry("", nodes.paragraph(text=c))
+        head += row
+        body = nodes.tbody()
+        tgroup += body
+        n = 0
+        for doc in sorted(rows_by_doc, key=lambda d: order.index(d) if d in order else 999):
+            for ex in sorted(rows_by_doc[doc], key=lambda r: r["order"]):
+                n += 1
+                row = nodes.row()
+                uri = app.builder.get_relative_uri(fromdocname, doc) + "#" + ex["label"]
+                title = ex["title"]
+                ref = nodes.reference("", "", refuri=uri)
+                ref += nodes.Text(title)
+                chap = nodes.reference("", "", refuri=app.builder.get_relative_uri(fromdocname, doc))
+                chap += nodes.Text(_title_of(env, doc))
+                cells = [nodes.paragraph("", "", ref), nodes.paragraph("", "", chap),
+                         nodes.paragraph(text=ex["kind"]),
+                         nodes.paragraph(text="★" * ex["difficulty"]),
+                         nodes.paragraph(text=f"{ex['time']} min"),
+                         nodes.paragraph(text="; ".join(ex["objectives"]))]
+                for cell in cells:
+                    row += nodes.entry("", cell)
+                body += row
+        summary = nodes.paragraph(text=f"{n} exercises.", classes=["il-exercise-count"])
+        node.replace_self([summary, table])
+
+
+def _copy_assets(app):
+    if app.builder.format != "html":
+        return
+    src = Path(app.confdir) / "web" / "src"
+    out = Path(app.builder.outdir) / OUT_SUBDIR
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ASSETS:
+        shutil.copyfile(src / name, out / name)
+
+
+def _page_context(app, pagename, templatename, context, doctree):
+    if app.builder.format != "html" or MARKER not in context.get("body", ""):
+        return
+    app.add_css_file(f"../{OUT_SUBDIR}/selfcheck.css", priority=450)
+    app.add_js_file(f"../{OUT_SUBDIR}/selfcheck.js", priority=450)
+
+
+def setup(app: Any) -> dict[str, Any]:
+    app.add_node(exercise_index)
+    app.add_directive("exercise-meta", ExerciseMeta)
+    app.add_directive("selfcheck", SelfCheck)
+    app.add_directive("exercise-index", ExerciseIndex)
+    app.add_role("explorer", _explorer_role)
+    app.connect("env-purge-doc", _purge)
+    app.connect("env-merge-info", _merge)
+    app.connect("doctree-resolved", _resolve_index)
+    app.connect("builder-inited", _copy_assets)
+    app.connect("html-page-context", _page_context, priority=450)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

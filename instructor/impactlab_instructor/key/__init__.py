@@ -1,0 +1,1 @@
+"""The answer key, one module per chapter."""
