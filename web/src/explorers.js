@@ -1360,8 +1360,10 @@
     var init = initialParams(this, { mu: start.mu, K: start.K, zeta: start.zeta }, ["mu", "K", "zeta"], o.params);
     this.p = init.params;
     this.V = 1;
-    this.hashErrors = init.errors;
     this.tPin = (o.t !== undefined && o.t !== null && isFinite(o.t)) ? Number(o.t) : null;
+    var hv = this.readHash();
+    this.hashErrors = init.errors.concat(hv.errors);
+    this.applyHash(hv.values, true);
     this.frame = 0;
     this.rows = {};
     ["mu", "K", "zeta"].forEach(function (k) {
@@ -1408,6 +1410,7 @@
         legend([{ label: "P(x,t)/V at the time shown", color: COLORS.mark }, { label: "min and max over the contact", color: "#999", dash: "dashed" }])])
     ]));
     el.appendChild(this.readout);
+    if (o.useHash) el.appendChild(copyLinkControl(function () { return self.hashValues(); }, this));
 
     this.chartH = new Chart(this.boxH, {
       height: 300, heightFor: function (w) { return Math.round(Math.min(300, Math.max(220, 0.75 * w))); },
@@ -1434,10 +1437,33 @@
       self.playBtn.textContent = "▶ play";
       self.playBtn.setAttribute("aria-label", "play");
     };
+    this.watchHash();
     this.scheduler.now();
   }
   FieldView.prototype = Object.create(BaseView.prototype);
-  FieldView.prototype.hashKeys = function () { return {}; };
+  /** The field view's keys in the URL hash: fmu, fK, fzeta and the time ft (not the
+   * explorer's mu, K, zeta, so that one link can set both). */
+  FieldView.prototype.hashKeys = function () {
+    var s = this.spec;
+    return { fmu: { spec: s.mu }, fK: { spec: s.K }, fzeta: { spec: s.zeta },
+             ft: { spec: { lo: 0, hi: solver().DEFAULT_T_MAX || 6000 } } };
+  };
+  FieldView.prototype.applyHash = function (values, initial) {
+    var self = this;
+    Object.keys(values).forEach(function (k) {
+      if (k === "ft") { self.tPin = values[k]; return; }
+      var name = k.slice(1);
+      self.p[name] = values[k];
+      if (!initial && self.rows) self.rows[name].set(values[k]);
+    });
+    if (!initial) {
+      this.syncPreset();
+      if (values.fmu !== undefined || values.fK !== undefined || values.fzeta !== undefined) this.full = true;
+    }
+  };
+  FieldView.prototype.hashValues = function () {
+    return { fmu: this.p.mu, fK: this.p.K, fzeta: this.p.zeta, ft: this.tNow };
+  };
   FieldView.prototype.syncPreset = function () { this.preset.value = matchingPreset(this.presets, this.p, this.preset.value); };
   FieldView.prototype.paramsChanged = function () { this.tPin = null; this.full = true; this.changed(); };
   FieldView.prototype.timeChanged = function () { this.changed(); };
@@ -1624,8 +1650,8 @@
    *           t_accel_peak}} in P/V and A/V (may be empty).
    *   useHash: read the parameters from location.hash at mount and on hashchange, and show
    *           a "copy link" control that writes them there (explorer: mu, K, zeta, V,
-   *           method; comparison: mu1 ... zeta2; the field view has no hash keys). Without
-   *           it (a notebook) there is no copy link control.
+   *           method; comparison: mu1 ... zeta2; field: fmu, fK, fzeta, ft). Without it
+   *           (a notebook) there is no copy link control.
    *   onChange: function(state) called after every recompute (state as getState()).
    *   spec: {mu: {lo, hi}, ...} overrides of the slider ranges.
    *   method: "fd-hermite" (default) or "fd-improved" (explorer, comparison).

@@ -30,7 +30,7 @@ ATTRS_JS = ("e => Object.fromEntries([...e.attributes].filter(a => a.name.starts
             ".map(a => [a.name, a.value]))")
 SET_RANGE_JS = ("([sel, v]) => { const e = document.querySelector(sel); e.value = String(v); "
                 "e.dispatchEvent(new Event('input', {bubbles: true})); }")
-BAD_HASHES = ("#mu=abc&K=5&zeta=-1&V=", "#mu1=1e999&K2=%ZZ&zeta2=NaN",
+BAD_HASHES = ("#mu=abc&K=5&zeta=-1&V=", "#mu1=1e999&K2=%ZZ&zeta2=NaN", "#fmu=0&ft=x",
               "#mu=0.05&K=0.0001&zeta=2&V=0.1", "#mu=10&K=1&zeta=0&V=0.005",
               "#mu=0.05&K=0.0001&zeta=0")
 
@@ -157,14 +157,24 @@ def url_contract(pg, base: str, width: int, mode: str) -> None:
     a = attrs(pg, "#comparison")
     check(a["data-mu1"].startswith("0.400000") and a["data-k1"].startswith("0.00200000"),
           "the hash sets the comparison")
+    pg.goto("about:blank")
+    pg.goto(base + "#fmu=5&fK=0.001&fzeta=0.5&ft=30")
+    ready(pg, "#field")
+    a = attrs(pg, "#field")
+    check(a["data-mu"].startswith("5.0000") and a["data-t"].startswith("30.0000"),
+          f"the hash sets the field: mu {a['data-mu']}, t {a['data-t']}")
+    pg.click("#field button[data-control=copy-link]")
+    h = pg.evaluate("location.hash")
+    check("fmu=5" in h and "ft=30" in h, f"field copy link {h}")
     for bad in BAD_HASHES:
         pg.goto("about:blank")
         pg.goto(base + bad)
         for s in ("#explorer", "#comparison", "#field"):
             ready(pg, s)
             check("data-error" not in attrs(pg, s), f"{bad}: {s} failed")
-        msg = pg.inner_text("#explorer .il-messages") + pg.inner_text("#comparison .il-messages")
-        if "abc" in bad or "ZZ" in bad:
+        msg = "".join(pg.inner_text(f"{s} .il-messages") for s in ("#explorer", "#comparison",
+                                                                    "#field"))
+        if "abc" in bad or "ZZ" in bad or "ft=x" in bad:
             check("ignored" in msg, f"{bad}: no visible message")
         print(f"{width} {bad}: contact {attrs(pg, '#explorer').get('data-contact-duration')!r}")
     pg.goto("about:blank")
