@@ -9,7 +9,12 @@ parts:
     numbered: true
     chapters:
       - file: book/model
+        sections:
+          - file: book/model_parameters
       - file: book/rigid
+        sections:
+          - file: book/rigid_peak
+          - file: book/rigid_vs_exact
       - file: book/exact
         sections:
           - file: book/exact_waves
@@ -29,6 +34,8 @@ parts:
       - file: book/injury_index
       - file: book/explore
       - file: book/limits
+        sections:
+          - file: book/limits_estimates
   - caption: Appendices
     chapters:
       - file: book/paper_vs_book
