@@ -490,6 +490,10 @@
                                           h("div", { class: "il-inputs" }, [control])]);
   }
 
+  /** The controls panel: full-width rows, then columns side by side where there is room. */
+  function controls(rows, cols) {
+    return h("div", { class: "il-controls" }, rows.concat([h("div", { class: "il-cols" }, cols)]));
+  }
   /** A control row across all the columns of the controls. */
   function wide(row) { row.classList.add("il-wide"); return row; }
   /** A control row with its label above the control. */
@@ -893,8 +897,7 @@
     this.boxP = h("div", { class: "il-plot", "data-plot": "p0", role: "img", "aria-label": "contrecoup pressure P(0,t)/V against time t; the numbers are in the table below" });
     this.boxA = h("div", { class: "il-plot", "data-plot": "accel", role: "img", "aria-label": "container acceleration A/V against time t; the numbers are in the table below" });
     this.readout = h("div", { class: "il-readout" });
-    el.appendChild(h("div", { class: "il-controls" }, [
-      wide(controlRow("paper's case", this.preset)),
+    el.appendChild(controls([wide(controlRow("paper's case", this.preset))], [
       h("div", { class: "il-col" }, [this.rows.mu.row, this.rows.K.row, controlRow("method", this.methodSel)]),
       h("div", { class: "il-col" }, [this.rows.zeta.row, this.rows.V.row,
                                      h("div", { class: "il-row" }, [h("span", { class: "il-label", text: "overlay" }), h("div", { class: "il-inputs" }, [exactLabel])])])
@@ -1141,7 +1144,7 @@
     this.boxA = h("div", { class: "il-plot", "data-plot": "accel", role: "img", "aria-label": "container acceleration A/V against time t; the numbers are in the table below" });
     this.boxS = h("div", { class: "il-plot", "data-plot": "plane", role: "img", "aria-label": "most negative P(0,t)/V against peak |A/V|, one point per case" });
     this.readout = h("div", { class: "il-readout" });
-    el.appendChild(h("div", { class: "il-controls" }, cols));
+    el.appendChild(controls([], cols));
     el.appendChild(this.msgs);
     el.appendChild(legend([{ label: esc(this.labels[0]), color: COLORS.case1 }, { label: esc(this.labels[1]), color: COLORS.case2 },
                            { label: "most negative P(0,t)/V", color: "#999", marker: "circle" },
@@ -1391,8 +1394,7 @@
     this.boxX = h("div", { class: "il-plot", "data-plot": "profile", role: "img", "aria-label": "profile P(x,t)/V at the time shown, with its minimum and maximum over the contact" });
     this.profTitle = h("div", { class: "il-plot-title" });
     this.readout = h("div", { class: "il-readout" });
-    el.appendChild(h("div", { class: "il-controls" }, [
-      wide(controlRow("paper's case", this.preset)),
+    el.appendChild(controls([wide(controlRow("paper's case", this.preset))], [
       h("div", { class: "il-col" }, [this.rows.mu.row, this.rows.K.row]),
       h("div", { class: "il-col" }, [this.rows.zeta.row])
     ]));
