@@ -203,16 +203,22 @@ test: $(INSTALL_STAMP) $(CHROMIUM) $(BOOK_STAMP) $(STUDENT_STAMP) $(GOLDEN_STAMP
 # constraints file (the stamp makes later runs start at once). The chapters are MyST text
 # notebooks: jupytext (a book dependency) ships the JupyterLab extension that opens them as
 # notebooks, and the settings override below makes that the default for .md files, so a
-# double click in the file browser opens a notebook too. Open another page or the whole
-# folder with e.g. `make lab LAB_PATH=book`.
+# double click in the file browser opens a notebook too. jupyterlab-myst renders the
+# chapters' MyST (admonitions, math, roles). Lab never opens the tracked chapters: it runs
+# in _build/lab/, on notebooks made from book/*.md by `python -m impactlab.labcopy`
+# (jupytext) with the built book's glued numbers filled in (so the book is built first),
+# which autosave may change freely; a notebook the reader changed is kept until its
+# chapter changes. Open another page or the whole folder with e.g. `make lab LAB_PATH=book`.
 JUPYTERLAB_VERSION := 4.6.6
-LAB_STAMP := $(VENV)/.impactlab-lab-$(JUPYTERLAB_VERSION).stamp
+JUPYTERLAB_MYST_VERSION := 2.7.0
+LAB_STAMP := $(VENV)/.impactlab-lab-$(JUPYTERLAB_VERSION)-myst-$(JUPYTERLAB_MYST_VERSION).stamp
 LAB_OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
-LAB_PATH ?= book/explore.md
+LAB_DIR  := $(BUILD_DIR)/lab
+LAB_PATH ?= book/explore.ipynb
 
 $(LAB_STAMP): $(INSTALL_STAMP) $(CONSTRAINTS)
 	$(PIP) install --disable-pip-version-check -c $(CONSTRAINTS) \
-		jupyterlab==$(JUPYTERLAB_VERSION)
+		jupyterlab==$(JUPYTERLAB_VERSION) jupyterlab-myst==$(JUPYTERLAB_MYST_VERSION)
 	mkdir -p $(dir $(LAB_OVERRIDES))
 	$(PY) -c 'import json, pathlib, sys; p = pathlib.Path(sys.argv[1]); \
 		d = json.loads(p.read_text()) if p.exists() else {}; \
@@ -225,8 +231,10 @@ $(LAB_STAMP): $(INSTALL_STAMP) $(CONSTRAINTS)
 # Jupyter refuses to run as root without --allow-root (CI and these machines run as root).
 LAB_ALLOW_ROOT := $(shell [ "$$(id -u)" = 0 ] && echo --allow-root)
 
-lab: $(LAB_STAMP)
-	$(VENV)/bin/jupyter lab $(LAB_ALLOW_ROOT) $(LAB_PATH)
+lab: $(LAB_STAMP) $(BOOK_STAMP)
+	$(PY) -m impactlab.labcopy --book book --glue $(BUILD_DIR)/jupyter_execute --out $(LAB_DIR)
+	$(VENV)/bin/jupyter lab $(LAB_ALLOW_ROOT) --ServerApp.root_dir=$(LAB_DIR) $(LAB_ARGS) \
+		$(LAB_DIR)/$(LAB_PATH)
 
 # ---------------------------------------------------------------- cleaning
 
