@@ -4,3 +4,7 @@ Every function takes solution objects or parameters (never raw arrays computed b
 the caller), returns the matplotlib ``Figure`` (or ``Axes``) it drew on, and
 labels its axes with units or the paper's normalisation (P/V, A/V, t in l/c).
 """
+
+from .style import book_style
+
+__all__ = ["book_style"]

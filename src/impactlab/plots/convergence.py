@@ -29,6 +29,7 @@ import numpy as np
 from ..fd import METHODS, cells_per_half, convergence_rates, fit_order, reference_grid, solve_fd
 from ..fd_errors import HERMITE_PLAIN, THREE_FIGURES
 from ..params import Params
+from .style import COLUMN_WIDTH, SMALL, TITLE
 
 __all__ = [
     "STYLE",
@@ -144,7 +145,8 @@ def plot_convergence(rows, presets=("fig4", "fig7"), methods=_DEFAULT_METHODS,
         if name not in known:
             raise ValueError(f"no rows for preset {name!r}; the rows hold {', '.join(known)}")
     fig, axes = plt.subplots(len(presets), len(quantities), squeeze=False,
-                             figsize=(4.3 * len(quantities), 3.8 * len(presets)),
+                             figsize=(min(COLUMN_WIDTH, 3.4 * len(quantities)),
+                                      3.6 * len(presets)),
                              constrained_layout=True)
     fitted = {}
     for i, name in enumerate(presets):
@@ -163,14 +165,15 @@ def plot_convergence(rows, presets=("fig4", "fig7"), methods=_DEFAULT_METHODS,
                           **STYLE.get(m, {}))
             ax.axhline(THREE_FIGURES, color="k", lw=0.8, ls=":")
             ax.text(0.98, THREE_FIGURES, "3 figures", transform=ax.get_yaxis_transform(),
-                    ha="right", va="bottom", fontsize=8)
-            ax.set_xlabel(r"time step $\Delta t = \Delta x$ (units of $\ell/c$)")
+                    ha="right", va="bottom", fontsize=SMALL)
+            ax.set_xlabel(r"time step $\Delta t = \Delta x$ ($\ell/c$)")
             ax.set_ylabel(f"max error of {QUANTITY_LABELS[q]} / its max")
             ax.set_title(f"{name} ($\\mu$={params['mu']:g}, K={params['K']:g}, "
-                         f"$\\zeta$={params['zeta']:g}): {QUANTITY_LABELS[q]}", fontsize=9.5)
+                         f"$\\zeta$={params['zeta']:g})\n{QUANTITY_LABELS[q]}", fontsize=TITLE)
             ax.grid(True, which="major", alpha=0.3)
-            ax.legend(fontsize=8, title=f"order: all $\\Delta t$ (smallest {fit_last})",
-                      title_fontsize=8, loc="lower right", borderpad=0.3, handlelength=1.6)
+            ax.legend(fontsize=SMALL, title=f"order: all (smallest {fit_last})",
+                      title_fontsize=SMALL, loc="lower right", borderpad=0.3,
+                      handlelength=1.4)
     fig.fitted = fitted
     return fig
 
@@ -418,7 +421,7 @@ def plot_arrival_zoom(exact, solutions, t_arrival: float, before: float = 0.015,
     if t0 < 0 or t1 > exact.t_end:
         raise ValueError(f"the window {t0:g}..{t1:g} must lie inside 0..{exact.t_end:g}")
     if ax is None:
-        fig, ax = plt.subplots(figsize=(8, 4), constrained_layout=True)
+        fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 4), constrained_layout=True)
     else:
         fig = ax.figure
     tt = np.linspace(t0, t1, n_dense)
@@ -448,7 +451,7 @@ def plot_arrival_zoom(exact, solutions, t_arrival: float, before: float = 0.015,
     ax.ticklabel_format(axis="x", useOffset=False)
     ax.set_xlabel(r"$t$ (units of $\ell/c$); grey lines: the grid $\Delta t$ = 0.01")
     ax.set_ylabel(r"$P(0,t)/V$" if quantity == "P0" else r"$u_{tt}/V$ (A/V)")
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=SMALL, loc="best")
     return fig
 
 
@@ -472,7 +475,8 @@ def plot_arrival_comparison(cases, quantity: str = "P0", before: float = 0.015,
     cases = list(cases)
     if not cases:
         raise ValueError("cases must not be empty")
-    fig, axes = plt.subplots(len(cases), 1, figsize=(8, 3.6 * len(cases)), squeeze=False,
+    fig, axes = plt.subplots(len(cases), 1, figsize=(COLUMN_WIDTH, 3.6 * len(cases)),
+                             squeeze=False,
                              constrained_layout=True)
     for ax, (exact, sols, t_arr) in zip(axes[:, 0], cases, strict=True):
         plot_arrival_zoom(exact, sols, t_arr, before=before, after=after, quantity=quantity,
@@ -480,7 +484,7 @@ def plot_arrival_comparison(cases, quantity: str = "P0", before: float = 0.015,
         p = exact.params
         ax.set_title(rf"$\mu$ = {p.mu:g}, K = {p.K:g}, $\zeta$ = {p.zeta:g}: arrival n = "
                      rf"{t_arr:g}, ringing width $1/(4\mu n)$ = {ringing_width(p, t_arr):.2g}",
-                     fontsize=10)
+                     fontsize=TITLE)
     return fig
 
 
@@ -566,7 +570,7 @@ def plot_run_times(timings: dict, fit_last: int = 3):
     """
     dts = np.asarray(timings["dts"], dtype=float)
     k = min(max(2, fit_last), dts.size)
-    fig, ax = plt.subplots(figsize=(7.5, 4.6), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 4.6), constrained_layout=True)
     slopes = {}
     styles = {"fd-improved": STYLE["fd-improved"], "fd-hermite": STYLE["fd-hermite"],
               "fd-paper": STYLE["fd-paper"]}
@@ -582,7 +586,7 @@ def plot_run_times(timings: dict, fit_last: int = 3):
     y_mid = np.exp(np.mean([np.log(np.asarray(s)).mean() for s in timings["seconds"].values()]))
     for p, lab in ((1, r"$\propto 1/\Delta t$"), (2, r"$\propto 1/\Delta t^2$")):
         ax.loglog(dts, y_mid * (mid / dts) ** p, color="k", lw=0.8, ls=":")
-        ax.text(dts[0] * 1.1, y_mid * (mid / dts[0]) ** p, lab, fontsize=9, ha="left",
+        ax.text(dts[0] * 1.1, y_mid * (mid / dts[0]) ** p, lab, fontsize=SMALL, ha="left",
                 va="center")
     ax.set_xlabel(r"time step $\Delta t$ (units of $\ell/c$)")
     ax.set_ylabel(f"wall-clock time for t = 0..{timings['t_end']:g} (s)")
@@ -593,7 +597,7 @@ def plot_run_times(timings: dict, fit_last: int = 3):
     ax2.set_ylabel("cell updates of the literal grid (L × steps)")
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()
-    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper right")
+    ax.legend(h1 + h2, l1 + l2, fontsize=SMALL, loc="upper right")
     ax.set_xlim(dts[-1] / 1.3, dts[0] * 2.2)
     fig.slopes = slopes
     return fig

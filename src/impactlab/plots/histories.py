@@ -15,12 +15,15 @@ from __future__ import annotations
 
 import math
 
+import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
 
 from ..compare import accel_peak_after, quasi_static_p0
 from ..rigid import RigidBody
+from .annotate import place_label
+from .style import COLUMN_WIDTH, SMALL, TITLE
 
 __all__ = [
     "time_grid",
@@ -28,6 +31,7 @@ __all__ = [
     "plot_isometric",
     "plot_histories",
     "plot_contrecoup_pair",
+    "plot_accel_and_pressure",
     "plot_impact_transient",
     "plot_sweep",
     "plot_accel_vs_pressure",
@@ -101,17 +105,18 @@ def plot_isometric(sol, n_x: int = 11, per_unit: int = 40, negate: bool = True,
     matplotlib.figure.Figure
     """
     if ax is None:
-        fig = plt.figure(figsize=(8.0, 4.2))
+        fig = plt.figure(figsize=(COLUMN_WIDTH, 4.0))
         ax = fig.add_subplot(projection="3d")
-        fig.subplots_adjust(left=0.0, right=0.94, bottom=0.04, top=0.97)
+        fig.subplots_adjust(left=0.0, right=0.86, bottom=0.02, top=0.98)
     fig = ax.figure
     t = time_grid(sol.t_end, per_unit)
     xs = np.linspace(0.0, 0.5, n_x)
     sign = -1.0 if negate else 1.0
     cmap = plt.get_cmap("viridis")
-    for i, x in enumerate(xs):
+    colors = [cmap(0.85 * i / max(1, n_x - 1)) for i in range(n_x)]
+    for x, col in zip(xs, colors, strict=True):
         p = sign * sol.P(x, t)
-        ax.plot(t, np.full_like(t, x), p, lw=0.8, color=cmap(0.85 * i / max(1, n_x - 1)))
+        ax.plot(t, np.full_like(t, x), p, lw=0.8, color=col)
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel(r"$x$")
     ax.set_zlabel(r"$-P(x,t)/V$" if negate else r"$P(x,t)/V$")
@@ -119,14 +124,22 @@ def plot_isometric(sol, n_x: int = 11, per_unit: int = 40, negate: bool = True,
     ax.set_xlim(0.0, sol.t_end)
     ax.set_box_aspect((2.4, 1.0, 0.9), zoom=1.2)
     ax.view_init(elev=elev, azim=azim)
-    ax.set_title("Pressure field, " + params_label(sol.params), fontsize=10, y=0.92)
+    ax.set_title("Pressure field, " + params_label(sol.params), fontsize=TITLE, y=0.95)
+    # the key of the stations: one colour step per x
+    step = xs[1] - xs[0] if n_x > 1 else 0.5
+    bounds = np.concatenate([xs - step / 2, [xs[-1] + step / 2]])
+    key = mpl.cm.ScalarMappable(norm=mpl.colors.BoundaryNorm(bounds, n_x),
+                                cmap=mpl.colors.ListedColormap(colors))
+    cb = fig.colorbar(key, ax=ax, shrink=0.7, pad=0.02, ticks=xs[:: max(1, (n_x - 1) // 5)])
+    cb.set_label(r"station $x$ (0: contrecoup wall)", fontsize=SMALL)
+    cb.ax.tick_params(labelsize=SMALL)
     return fig
 
 
-def _mark(ax, t, y, text, color, dy=8, dx=6):
+def _mark(ax, t, y, text, color, dy=None, dx=None):
+    """Circle the point (t, y) and label it clear of the curves (call after the legend)."""
     ax.plot([t], [y], "o", ms=5, mfc="none", mec=color, mew=1.3)
-    ax.annotate(text, (t, y), xytext=(dx, dy), textcoords="offset points", fontsize=8,
-                color=color, bbox={"fc": "white", "ec": "none", "alpha": 0.8, "pad": 1.0})
+    return place_label(ax, (t, y), text, color=color)
 
 
 def plot_histories(sol, rigid: bool = True, quasi_static: bool = True,
@@ -155,7 +168,7 @@ def plot_histories(sol, rigid: bool = True, quasi_static: bool = True,
     matplotlib.figure.Figure
     """
     if axes is None:
-        fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8.0, 5.6),
+        fig, axes = plt.subplots(2, 1, sharex=True, figsize=(COLUMN_WIDTH, 5.0),
                                  constrained_layout=True)
     ax_p, ax_a = axes
     fig = ax_p.figure
@@ -171,25 +184,25 @@ def plot_histories(sol, rigid: bool = True, quasi_static: bool = True,
         if quasi_static:
             ax_p.plot(t, quasi_static_p0(sol.params, t) / sol.params.V, lw=1.6, color="k",
                       alpha=0.75, label=r"incompressible $y_{tt}/(2V)$")
-    if mark_extremes:
-        pm, ap = sol.p0_min, sol.accel_peak
-        _mark(ax_p, pm.t, pm.value, f"{pm.value:.4f} at t = {pm.t:.2f}", "C0", dy=-14)
-        _mark(ax_a, ap.t, ap.value, f"{ap.value:.4f} at t = {ap.t:.2f}", "C3", dy=-14)
-        if sol.t_end > 1.0:
-            late = accel_peak_after(sol, 1.0)
-            if abs(late.t - ap.t) > 1e-6:
-                _mark(ax_a, late.t, late.value,
-                      f"{late.value:.4f} at t = {late.t:.2f}", "C1", dy=6)
     for ax, lab in ((ax_p, P_LABEL), (ax_a, A_LABEL)):
-        ax.margins(y=0.1)
+        ax.margins(y=0.3)
         ax.axhline(0.0, color="0.6", lw=0.6)
         ax.set_ylabel(lab)
-        ax.legend(fontsize=8, loc="lower right")
+        ax.legend(fontsize=SMALL, loc="lower right")
         ax.grid(alpha=0.3)
     ax_a.set_xlabel(T_LABEL)
     ax_a.set_xlim(0.0, sol.t_end)
     ax_p.set_title(params_label(sol.params) + f"; rebound at t = {sol.t_end:.2f}",
-                   fontsize=10)
+                   fontsize=TITLE)
+    if mark_extremes:
+        pm, ap = sol.p0_min, sol.accel_peak
+        _mark(ax_p, pm.t, pm.value, f"{pm.value:.4f} at t = {pm.t:.2f}", "C0")
+        _mark(ax_a, ap.t, ap.value, f"{ap.value:.4f} at t = {ap.t:.2f}", "C3")
+        if sol.t_end > 1.0:
+            late = accel_peak_after(sol, 1.0)
+            if abs(late.t - ap.t) > 1e-6:
+                _mark(ax_a, late.t, late.value,
+                      f"{late.value:.4f} at t = {late.t:.2f}", "C1")
     return fig
 
 
@@ -205,22 +218,78 @@ def plot_contrecoup_pair(sol_a, sol_b, labels=("(a)", "(b)"), per_unit: int = 60
     matplotlib.figure.Figure
     """
     if axes is None:
-        fig, axes = plt.subplots(1, 2, sharey=True, figsize=(8.5, 3.6),
+        fig, axes = plt.subplots(1, 2, sharey=True, figsize=(COLUMN_WIDTH, 3.3),
                                  constrained_layout=True)
     fig = axes[0].figure
     for ax, sol, lab, color in zip(axes, (sol_a, sol_b), labels, ("C0", "C2"), strict=True):
         t = time_grid(sol.t_end, per_unit)
         ax.plot(t, sol.P0(t), lw=0.9, color=color)
-        pm = sol.p0_min
-        _mark(ax, pm.t, pm.value, f"{pm.value:.4f} at t = {pm.t:.2f}", color, dy=-3, dx=8)
         ax.axhline(0.0, color="0.6", lw=0.6)
-        ax.margins(y=0.08)
+        ax.margins(y=0.25)
         ax.set_xlim(0.0, sol.t_end)
         ax.set_xlabel(T_LABEL)
         ax.set_title(f"{lab} " + params_label(sol.params)
-                     + rf", $\Omega^2 = {sol.params.Omega2:g}$", fontsize=9)
+                     + "\n" + rf"$\Omega^2 = {sol.params.Omega2:g}$", fontsize=SMALL)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel(P_LABEL)
+    for ax, sol, color in zip(axes, (sol_a, sol_b), ("C0", "C2"), strict=True):
+        pm = sol.p0_min
+        _mark(ax, pm.t, pm.value, f"{pm.value:.4f} at t = {pm.t:.2f}", color)
+    return fig
+
+
+def plot_accel_and_pressure(sols, labels=None, per_unit: int = 60, axes=None):
+    """Container acceleration A/V beside contrecoup pressure P(0,t)/V for a few cases.
+
+    Left: A/V; right: P(0,t)/V; one colour per case, in the order given, each over
+    its own contact. The peak |A/V| and the most negative P(0,t) of each case are
+    circled and written in the legend, so that the two measures can be compared
+    case by case (the intro's table items 1 and 2).
+
+    Parameters
+    ----------
+    sols : sequence of ExactSolution
+    labels : sequence of str, optional
+        One per case (default: the parameters).
+    per_unit : int
+        Time samples per unit of t.
+    axes : pair of Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    sols = list(sols)
+    labels = list(labels) if labels is not None else [params_label(s.params) for s in sols]
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(COLUMN_WIDTH, 3.3), constrained_layout=True)
+    ax_a, ax_p = axes
+    fig = ax_a.figure
+    t_max = max(s.t_end for s in sols)
+    for k, (sol, lab) in enumerate(zip(sols, labels, strict=True)):
+        color = f"C{k}"
+        V = sol.params.V
+        t = time_grid(sol.t_end, per_unit)
+        ev = sol.evaluate(t)
+        ap, pm = sol.accel_peak, sol.p0_min
+        ax_a.plot(t, ev["a"] / V, color=color, lw=1.0,
+                  label=f"{lab}: peak $|A/V|$ = {abs(ap.value) / V:.3f}")
+        ax_a.plot([ap.t], [ap.value / V], "o", ms=6, mfc="none", mec=color, mew=1.4, clip_on=False)
+        ax_p.plot(t, ev["P0"] / V, color=color, lw=1.0,
+                  label=f"{lab}: min $P/V$ = {pm.value / V:.4f}")
+        ax_p.plot([pm.t], [pm.value / V], "o", ms=6, mfc="none", mec=color, mew=1.4, clip_on=False)
+    for ax, ylab, title in ((ax_a, A_LABEL, "container acceleration"),
+                            (ax_p, P_LABEL, "contrecoup pressure")):
+        ax.axhline(0.0, color="0.6", lw=0.6)
+        ax.set_xlim(0.0, t_max)
+        ax.set_xlabel(T_LABEL)
+        ax.set_ylabel(ylab)
+        ax.set_title(title, fontsize=TITLE)
+        ax.grid(alpha=0.3)
+        ax.margins(y=0.05)
+        lo, hi = ax.get_ylim()
+        ax.set_ylim(lo - 0.45 * (hi - lo), hi)  # room for the legend below the curves
+        ax.legend(fontsize=SMALL, loc="lower right", handlelength=1.2)
     return fig
 
 
@@ -236,7 +305,7 @@ def plot_impact_transient(sol, fd=None, t_max: float = 3.0, ax=None):
     matplotlib.figure.Figure
     """
     if ax is None:
-        fig, ax = plt.subplots(figsize=(7.0, 3.4), constrained_layout=True)
+        fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 3.4), constrained_layout=True)
     fig = ax.figure
     t_max = min(t_max, sol.t_end)
     t = time_grid(t_max, 2000)
@@ -246,20 +315,29 @@ def plot_impact_transient(sol, fd=None, t_max: float = 3.0, ax=None):
         ax.plot(fd.t[m][1:], fd.a[m][1:], ".", ms=3, color="k",
                 label=f"{fd.method}, dt = {fd.dt:g} (n ≥ 1)")
     jump = -2.0 * sol.params.zeta * sol.params.Omega * sol.params.V
-    _mark(ax, 0.0, jump, f"jump $-2\\zeta\\Omega V$ = {jump:.4f}", "C3", dy=4)
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.set_xlim(0.0, t_max)
+    ax.margins(y=0.25)
+    ax.set_xlabel(T_LABEL)
+    ax.set_ylabel(A_LABEL)
+    ax.set_title("Start of the contact, " + params_label(sol.params), fontsize=TITLE)
+    ax.legend(fontsize=SMALL, loc="lower right")
+    ax.grid(alpha=0.3)
+    _mark(ax, 0.0, jump, f"jump $-2\\zeta\\Omega V$ = {jump:.4f}", "C3")
     if sol.t_end > 1.0:
         late = accel_peak_after(sol, 1.0)
         if late.t <= t_max:
-            _mark(ax, late.t, late.value, f"{late.value:.4f} at t = {late.t:.3f}", "C1",
-                  dy=-14)
-    ax.axhline(0.0, color="0.6", lw=0.6)
-    ax.set_xlim(0.0, t_max)
-    ax.set_xlabel(T_LABEL)
-    ax.set_ylabel(A_LABEL)
-    ax.set_title("Start of the contact, " + params_label(sol.params), fontsize=10)
-    ax.legend(fontsize=8, loc="lower right")
-    ax.grid(alpha=0.3)
+            _mark(ax, late.t, late.value, f"{late.value:.4f} at t = {late.t:.3f}", "C1")
     return fig
+
+
+#: Colour and dash pattern of each reference line of :func:`plot_sweep`, in turn.
+VLINE_STYLES = (
+    {"color": "#7b3294", "ls": "--"},
+    {"color": "#8c510a", "ls": "-."},
+    {"color": "0.15", "ls": ":"},
+    {"color": "0.3", "ls": (0, (6, 2, 1, 2, 1, 2))},
+)
 
 
 def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
@@ -286,8 +364,9 @@ def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
         One per panel: ``"linear"``, ``"log"`` or ``"symlog"`` (linear within
         1e-4 of zero).
     vlines : sequence of (float, str)
-        Vertical reference lines (x value, legend label) drawn in every panel,
-        listed in the first panel's legend.
+        Vertical reference lines (x value, label) drawn in every panel, each in
+        its own colour and dash pattern, labelled at its top in the first panel
+        and listed in the first panel's legend.
 
     Returns
     -------
@@ -295,7 +374,7 @@ def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
     """
     if axes is None:
         fig, axes = plt.subplots(len(panels), 1, sharex=True,
-                                 figsize=(7.0, 2.5 * len(panels) + 0.6),
+                                 figsize=(COLUMN_WIDTH, 2.2 * len(panels) + 0.6),
                                  constrained_layout=True, squeeze=False)
         axes = axes[:, 0]
     fig = axes[0].figure
@@ -314,12 +393,12 @@ def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
             style.update(styles.get(key, {}))
             ax.plot(xs[order], ys[order], **style)
         for j, (xv, lab) in enumerate(vlines):
-            ax.axvline(xv, color="0.4", lw=0.9, ls=(0, (4, 2 + 2 * j)),
-                       label=lab if ax is axes[0] else None)
+            ax.axvline(xv, lw=1.2, label=lab if ax is axes[0] else None,
+                       **VLINE_STYLES[j % len(VLINE_STYLES)])
         ax.set_ylabel(ylabel or SWEEP_LABELS.get(keys[0], keys[0]))
         ax.grid(alpha=0.3)
         if len(keys) > 1 or (vlines and ax is axes[0]):
-            ax.legend(fontsize=8)
+            ax.legend(fontsize=SMALL)
         if logx:
             ax.set_xscale("log")
     for ax, sc in zip(axes, yscales or [], strict=False):
@@ -328,37 +407,30 @@ def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
         else:
             ax.set_yscale(sc)
     axes[-1].set_xlabel(SWEEP_LABELS.get(x, x))
+    for j, (xv, lab) in enumerate(vlines):
+        axes[0].annotate(lab, (xv, 1.0), xycoords=axes[0].get_xaxis_transform(),
+                         xytext=(0, 2), textcoords="offset points", ha="center", va="bottom",
+                         fontsize=SMALL, color=VLINE_STYLES[j % len(VLINE_STYLES)]["color"])
     if title:
-        axes[0].set_title(title, fontsize=10)
+        axes[0].set_title(title, fontsize=TITLE, pad=14 if vlines else 6)
     return fig
 
 
-def _place_labels(ax, xs, ys, labels, fontsize=7):
-    """Annotate points, moving a label down in 9-point steps while it would overlap
-    one placed before (label boxes estimated from the text length)."""
-    fig = ax.figure
-    fig.canvas.draw()  # fixes the data-to-display transform
-    to_px = ax.transData.transform
-    pt = fig.dpi / 72.0
-    placed = []
-    for x, y, lab in zip(xs, ys, labels, strict=True):
-        px, py = to_px((x, y))
-        w, h = 0.55 * fontsize * len(lab) * pt, 1.2 * fontsize * pt
-        dy = 4.0
-        for _ in range(12):
-            box = (px + 4 * pt, py + dy * pt, px + 4 * pt + w, py + dy * pt + h)
-            if not any(box[0] < b[2] and b[0] < box[2] and box[1] < b[3] and b[1] < box[3]
-                       for b in placed):
-                break
-            dy -= 9.0
-        placed.append(box)
-        ax.annotate(lab, (x, y), xytext=(4, dy), textcoords="offset points",
-                    fontsize=fontsize)
+#: Marker of each marked case of :func:`plot_accel_vs_pressure`, in turn.
+MARK_STYLES = (
+    {"marker": "s", "color": "C3"},
+    {"marker": "D", "color": "C2"},
+    {"marker": "^", "color": "C4"},
+    {"marker": "v", "color": "C1"},
+)
 
 
 def plot_accel_vs_pressure(records: list[dict], pairs=(), accel: str = "accel_peak",
-                           labels=None, ax=None, title: str | None = None):
+                           labels=None, ax=None, title: str | None = None, marks=None):
     """Peak |A/V| against the most negative P(0,t)/V, one point per case.
+
+    Labels are placed by :func:`impactlab.plots.annotate.place_label`, clear of
+    every point, arrow and other label.
 
     Parameters
     ----------
@@ -366,7 +438,8 @@ def plot_accel_vs_pressure(records: list[dict], pairs=(), accel: str = "accel_pe
         From :func:`impactlab.compare.sweep`.
     pairs : sequence of (int, int)
         Indices (from, to) into ``records``: an arrow is drawn from the first
-        case to the second (e.g. from a bare head to a padded one).
+        case to the second (e.g. from the paper's table item 1 to item 2, or from a
+        bare head to a padded one).
     accel : str
         Which acceleration measure: ``"accel_peak"`` (including the impact
         jump) or ``"accel_late"`` (t >= 1).
@@ -374,27 +447,40 @@ def plot_accel_vs_pressure(records: list[dict], pairs=(), accel: str = "accel_pe
         A short label per record, written next to its point.
     ax : Axes, optional
     title : str, optional
+    marks : dict of str to int, optional
+        Cases to single out (e.g. ``{"table item 1": i, "table item 2": j}``):
+        each is drawn with its own large open marker (:data:`MARK_STYLES`) and
+        named in the legend.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
     if ax is None:
-        fig, ax = plt.subplots(figsize=(6.4, 4.6), constrained_layout=True)
+        fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 4.6), constrained_layout=True)
     fig = ax.figure
     a = np.array([r[accel] for r in records])
     p = np.array([r["p0_min"] for r in records])
     ax.scatter(a, p, s=22, color="C0", zorder=3)
-    if labels is not None:
-        _place_labels(ax, a, p, labels)
+    for k, (lab, i) in enumerate((marks or {}).items()):
+        st = MARK_STYLES[k % len(MARK_STYLES)]
+        ax.plot([a[i]], [p[i]], ls="none", marker=st["marker"], ms=11, mfc="none",
+                mec=st["color"], mew=1.8, zorder=4, label=lab)
     for i, j in pairs:
         ax.annotate("", xy=(a[j], p[j]), xytext=(a[i], p[i]),
-                    arrowprops={"arrowstyle": "->", "color": "C3", "lw": 1.3})
+                    arrowprops={"arrowstyle": "->", "color": "C3", "lw": 1.3,
+                                "shrinkA": 6, "shrinkB": 6})
     ax.set_xlabel(SWEEP_LABELS[accel] + r" (container, $A/V$)")
     ax.set_ylabel(r"most negative contrecoup $P(0,t)/V$")
     ax.grid(alpha=0.3)
+    ax.margins(x=0.12, y=0.12)
     if title:
-        ax.set_title(title, fontsize=10)
+        ax.set_title(title, fontsize=TITLE)
+    if marks:
+        ax.legend(fontsize=SMALL, loc="best")
+    if labels is not None:
+        for x, y, lab in zip(a, p, labels, strict=True):
+            place_label(ax, (x, y), lab, bbox=False)
     return fig
 
 
@@ -422,8 +508,8 @@ def plot_mechanism(sols, labels=None, t_max: float = 4.0, axes=None):
     sols = list(sols)
     if axes is None:
         fig, axes = plt.subplots(2, len(sols), sharex=True, sharey="row",
-                                 figsize=(4.2 * len(sols), 5.2), constrained_layout=True,
-                                 squeeze=False)
+                                 figsize=(min(COLUMN_WIDTH, 3.4 * len(sols)), 5.0),
+                                 constrained_layout=True, squeeze=False)
     fig = axes[0, 0].figure
     labels = labels or [params_label(s.params) for s in sols]
     for j, (sol, lab) in enumerate(zip(sols, labels, strict=True)):
@@ -441,11 +527,11 @@ def plot_mechanism(sols, labels=None, t_max: float = 4.0, axes=None):
             ax.axvline(1.0, color="0.5", lw=0.7, ls=":")
             ax.axhline(0.0, color="0.6", lw=0.6)
             ax.grid(alpha=0.3)
-        ax_a.set_title(lab, fontsize=9)
+        ax_a.set_title(lab, fontsize=SMALL)
         ax_p.set_xlabel(T_LABEL)
         ax_p.set_xlim(0.0, tm)
         if j == 0:
             ax_a.set_ylabel(A_LABEL)
             ax_p.set_ylabel(r"$P(0,t)/V$ and $(u_t - V)/V$")
-            ax_p.legend(fontsize=8, loc="lower left")
+            ax_p.legend(fontsize=SMALL, loc="lower left")
     return fig

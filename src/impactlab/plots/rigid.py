@@ -30,6 +30,7 @@ import numpy as np
 from ..exact import ExactSolution, solve_exact
 from ..params import Params
 from ..rigid import RigidBody, fig2_curve
+from .style import COLUMN_WIDTH, SMALL, TITLE
 
 __all__ = [
     "FIG2_ALPHAS",
@@ -52,6 +53,18 @@ FIG2_ALPHAS = (0.0, 0.1, 0.25, 0.5, 0.75, 1.0, 1.5)
 
 def _colors(n):
     return plt.get_cmap("viridis")(np.linspace(0.0, 0.9, n))
+
+
+#: Dash patterns that alternate along a sequence of curves (with :func:`_colors`), so that
+#: neighbouring curves differ in style as well as in colour.
+LINESTYLES = ("-", "--", "-.", ":")
+
+
+def _fig2_styles(n):
+    """Colour and dash pattern of each of n curves: a sequential colormap in distinct
+    steps (plasma, dark to light, no pale yellow end) and alternating dash patterns."""
+    colors = plt.get_cmap("plasma")(np.linspace(0.0, 0.82, n))
+    return [(c, LINESTYLES[i % len(LINESTYLES)]) for i, c in enumerate(colors)]
 
 
 def plot_fig2(alphas=FIG2_ALPHAS, omega_t_max=6.0, ax=None, n=600):
@@ -78,13 +91,14 @@ def plot_fig2(alphas=FIG2_ALPHAS, omega_t_max=6.0, ax=None, n=600):
         One line per alpha, labelled ``alpha = ...``.
     """
     if ax is None:
-        _, ax = plt.subplots(figsize=(7.5, 4.4))
-    for alpha, col in zip(alphas, _colors(len(alphas)), strict=True):
+        _, ax = plt.subplots(figsize=(COLUMN_WIDTH, 4.2), layout="constrained")
+    for alpha, (col, ls) in zip(alphas, _fig2_styles(len(alphas)), strict=True):
         rb = RigidBody.from_alpha(alpha)  # omega = V = 1: t is omega t
         t_c = rb.contact_duration
         t_end = omega_t_max if t_c is None else min(t_c, omega_t_max)
         tau = np.linspace(0.0, t_end, n)
-        ax.plot(tau, fig2_curve(alpha, tau), color=col, lw=1.8, label=rf"$\alpha = {alpha:g}$")
+        ax.plot(tau, fig2_curve(alpha, tau), color=col, ls=ls, lw=1.8,
+                label=rf"$\alpha = {alpha:g}$")
         tp = rb.t_peak_accel
         ax.plot([tp], [-rb.peak_accel], "o", color=col, ms=5)
         if t_c is not None and t_c <= omega_t_max:
@@ -93,8 +107,9 @@ def plot_fig2(alphas=FIG2_ALPHAS, omega_t_max=6.0, ax=None, n=600):
     ax.set_xlim(0.0, omega_t_max)
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$-y_{tt}/(\omega V)$  (deceleration)")
-    ax.set_title("Rigid-body deceleration, eq. (14): dot = peak, bar = rebound (15)")
-    ax.legend(fontsize=8.5, ncol=2, loc="upper right")
+    ax.set_title("Rigid-body deceleration, eq. (14): dot = peak, bar = rebound (15)",
+                 fontsize=TITLE)
+    ax.legend(fontsize=SMALL, ncol=2, loc="upper right")
     ax.grid(alpha=0.3)
     return ax
 
@@ -121,7 +136,7 @@ def plot_initial_slope(alphas=(0.3, 0.5, 0.7), omega_t_max=0.9, ax=None, n=300):
         Two lines per alpha: the curve (labelled) and its tangent (dashed).
     """
     if ax is None:
-        _, ax = plt.subplots(figsize=(6.5, 4.0))
+        _, ax = plt.subplots(figsize=(COLUMN_WIDTH, 3.8), layout="constrained")
     tau = np.linspace(0.0, omega_t_max, n)
     for alpha, col in zip(alphas, _colors(len(alphas)), strict=True):
         slope = 1.0 - 4.0 * alpha**2
@@ -131,8 +146,9 @@ def plot_initial_slope(alphas=(0.3, 0.5, 0.7), omega_t_max=0.9, ax=None, n=300):
     ax.set_xlim(0.0, omega_t_max)
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$-y_{tt}/(\omega V)$")
-    ax.set_title("Start of the contact: curves (solid) and tangents at t = 0 (dashed)")
-    ax.legend(fontsize=8.5)
+    ax.set_title("Start of the contact: curves (solid) and tangents at t = 0 (dashed)",
+                 fontsize=TITLE)
+    ax.legend(fontsize=SMALL)
     ax.grid(alpha=0.3)
     return ax
 
@@ -186,7 +202,7 @@ def plot_peak_vs_alpha(alphas=None, axes=None):
         alphas = np.linspace(0.0, 1.5, 301)
     d = peak_data(alphas)
     if axes is None:
-        fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6))
+        fig, axes = plt.subplots(1, 2, figsize=(COLUMN_WIDTH, 3.3))
     else:
         fig = axes[0].figure
     ax1, ax2 = axes
@@ -202,9 +218,9 @@ def plot_peak_vs_alpha(alphas=None, axes=None):
     for ax in axes:
         ax.axvline(0.5, color="0.5", ls=":", lw=1.2)
         ax.grid(alpha=0.3)
-    ax1.legend(fontsize=8.5, loc="upper left")
-    ax1.set_title("Peak deceleration")
-    ax2.set_title(r"Its time: $t_m > 0$ only for $\alpha < 1/2$")
+    ax1.legend(fontsize=SMALL, loc="upper left")
+    ax1.set_title("Peak deceleration", fontsize=TITLE)
+    ax2.set_title(r"Its time: $t_m > 0$ only for $\alpha < 1/2$", fontsize=TITLE)
     fig.tight_layout()
     return fig
 
@@ -229,7 +245,7 @@ def plot_contact_duration_vs_alpha(alphas=None, ax=None):
         alphas = np.linspace(0.0, 1.5, 400)
     d = peak_data(alphas)
     if ax is None:
-        _, ax = plt.subplots(figsize=(6.5, 3.8))
+        _, ax = plt.subplots(figsize=(COLUMN_WIDTH, 3.6), layout="constrained")
     ax.plot(d["alpha"], d["t_contact"], color="k", lw=2.0,
             label=r"$y = 0$ again: $\omega t_c = \pi/\sqrt{1-\alpha^2}$ (15)")
     ax.plot(d["alpha"], d["t_wall"], color="C0", lw=1.6, ls="--",
@@ -238,8 +254,8 @@ def plot_contact_duration_vs_alpha(alphas=None, ax=None):
     ax.set_ylim(0.0, 12.0)
     ax.set_xlabel(r"$\alpha$")
     ax.set_ylabel(r"$\omega t$")
-    ax.set_title("End of contact in the rigid-body model")
-    ax.legend(fontsize=8.5, loc="upper left")
+    ax.set_title("End of contact in the rigid-body model", fontsize=TITLE)
+    ax.legend(fontsize=SMALL, loc="upper left")
     ax.grid(alpha=0.3)
     return ax
 
@@ -330,7 +346,7 @@ def plot_contact_duration_sweep(sweeps, ax=None):
         overestimates the contact duration.
     """
     if ax is None:
-        _, ax = plt.subplots(figsize=(6.8, 3.8))
+        _, ax = plt.subplots(figsize=(COLUMN_WIDTH, 3.8), layout="constrained")
     for sw, col in zip(sweeps, _colors(len(sweeps)), strict=True):
         ax.plot(sw["alpha"], 100.0 * sw["rel_diff"], "o-", color=col, ms=4, lw=1.5,
                 label=rf"$\mu = {sw['mu']:g}$, $K = {sw['K']:g}$ "
@@ -339,8 +355,9 @@ def plot_contact_duration_sweep(sweeps, ax=None):
     ax.axvline(0.5, color="0.5", ls=":", lw=1.2)
     ax.set_xlabel(r"$\alpha = \zeta/\sqrt{1+\mu}$")
     ax.set_ylabel(r"$(t_c^{\rm rigid} - t_c^{\rm exact})/t_c^{\rm exact}$  [%]")
-    ax.set_title("Rigid-body contact duration (15) against the exact solution")
-    ax.legend(fontsize=8.5, loc="upper left")
+    ax.set_title("Rigid-body contact duration (15) against the exact solution",
+                 fontsize=TITLE)
+    ax.legend(fontsize=SMALL, loc="upper left")
     ax.grid(alpha=0.3)
     return ax
 
@@ -425,7 +442,7 @@ def plot_exact_vs_rigid(solution: ExactSolution, n=4000, axes=None, title=None):
     t = np.linspace(0.0, solution.t_end, n)
     rb = RigidBody(p)
     if axes is None:
-        fig, axes = plt.subplots(2, 1, figsize=(8.0, 5.6), sharex=True)
+        fig, axes = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 5.0), sharex=True)
     else:
         fig = axes[0].figure
     ax1, ax2 = axes
@@ -440,11 +457,11 @@ def plot_exact_vs_rigid(solution: ExactSolution, n=4000, axes=None, title=None):
     ax2.set_xlabel(r"$t$ (units of $\ell/c$)")
     for ax in axes:
         ax.axhline(0.0, color="0.6", lw=0.8)
-        ax.legend(fontsize=8.5, loc="lower right")
+        ax.legend(fontsize=SMALL, loc="lower right")
         ax.grid(alpha=0.3)
         ax.set_xlim(0.0, solution.t_end)
     if title is None:
         title = rf"$\mu = {p.mu:g}$, $K = {p.K:g}$, $\zeta = {p.zeta:g}$: exact vs rigid body"
-    ax1.set_title(title)
+    ax1.set_title(title, fontsize=TITLE)
     fig.tight_layout()
     return fig

@@ -23,6 +23,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
+from .style import COLUMN_WIDTH
+
 __all__ = ["draw_model", "draw_free_body", "plot_model_schematic"]
 
 _SKULL = "#b9a88f"
@@ -81,8 +83,9 @@ def _container(ax, *, label_mass=True, fluid=True):
                            edgecolor=_FLUID_EDGE if fluid else _SKULL_EDGE,
                            lw=1.0, zorder=2, ls="-" if fluid else "--"))
     if label_mass:
+        # 9 pt: the label fits inside the wall's band, off its lines
         ax.text(0.5 * (_X0 + _X1), _Y1 - 0.5 * _T, r"rigid container (skull), mass $m$",
-                ha="center", va="center", fontsize=10.5, zorder=3)
+                ha="center", va="center", fontsize=9, zorder=3)
 
 
 def _wall(ax, x, y0=-1.6, y1=1.6):
@@ -126,15 +129,15 @@ def draw_model(ax=None):
     """
     ax = _panel(ax)
     _container(ax)
-    ax.text(0.5 * (_X0 + _X1), 0.05,
+    ax.text(0.5 * (_X0 + _X1), 0.3,
             "fluid rod (brain and CSF)\n" r"density $\rho$, bulk modulus $B$, area $A$",
-            ha="center", va="center", fontsize=10.5, color="#1d3f63", zorder=3)
+            ha="center", va="center", fontsize=9.5, color="#1d3f63", zorder=3)
     # end walls: contrecoup (rear, x = 0) and coup (front, x = l, facing the wall)
     xr, xf = _X0 + _T, _X1 - _T
-    ax.text(xr + 0.08, _Y0 + _T + 0.1, "rear wall\n(contrecoup)", ha="left", va="bottom",
-            fontsize=10, zorder=3)
-    ax.text(xf - 0.08, _Y0 + _T + 0.1, "front wall\n(coup)", ha="right", va="bottom",
-            fontsize=10, zorder=3)
+    ax.text(xr + 0.08, _Y0 + _T + 0.08, "rear wall\n(contrecoup)", ha="left", va="bottom",
+            fontsize=9.5, zorder=3)
+    ax.text(xf - 0.08, _Y0 + _T + 0.08, "front wall\n(coup)", ha="right", va="bottom",
+            fontsize=9.5, zorder=3)
     # fluid coordinate below the container
     yx = _Y0 - 0.45
     _arrow(ax, (xr, yx), (xf + 0.5, yx), lw=1.2)
@@ -182,16 +185,17 @@ def draw_free_body(ax=None):
     ax = _panel(ax)
     _container(ax, label_mass=False, fluid=False)
     ax.text(0.5 * (_X0 + _X1), 0.0, r"container, mass $m$" "\n" r"(fluid removed)",
-            ha="center", va="center", fontsize=10.5, zorder=3)
+            ha="center", va="center", fontsize=10, zorder=3)
     xr, xf = _X0 + _T, _X1 - _T
     # fluid pressure: outward on each end wall (drawn for p > 0)
     for y in (-0.35, 0.35):
         _arrow(ax, (xf - 0.95, y), (xf, y), color=_PRESSURE, lw=1.6)
         _arrow(ax, (xr + 0.95, y), (xr, y), color=_PRESSURE, lw=1.6)
-    ax.text(xf - 1.05, 0.62, r"$A\,\hat{p}(\ell,\hat{t})$", ha="right", va="center",
-            fontsize=11.5, color=_PRESSURE, zorder=3)
-    ax.text(xr + 1.05, 0.62, r"$A\,\hat{p}(0,\hat{t})$", ha="left", va="center",
-            fontsize=11.5, color=_PRESSURE, zorder=3)
+    # labels between their two arrows, clear of the box's lines
+    ax.text(xf - 0.08, 0.0, r"$A\,\hat{p}(\ell,\hat{t})$", ha="right", va="center",
+            fontsize=11, color=_PRESSURE, zorder=3)
+    ax.text(xr + 0.08, 0.0, r"$A\,\hat{p}(0,\hat{t})$", ha="left", va="center",
+            fontsize=11, color=_PRESSURE, zorder=3)
     # wall forces: spring and dashpot push the container back, away from the wall
     _arrow(ax, (_X1 + 1.6, 0.45), (_X1, 0.45), color=_FORCE, lw=2.0)
     _arrow(ax, (_X1 + 1.6, -0.45), (_X1, -0.45), color=_FORCE, lw=2.0)
@@ -215,7 +219,7 @@ def draw_free_body(ax=None):
     return _finish(ax, "(b) free body of the container")
 
 
-def plot_model_schematic(figsize=(8.0, 7.2)):
+def plot_model_schematic(figsize=(COLUMN_WIDTH, 6.4)):
     """The paper's Fig. 1, both panels, stacked: (a) the model, (b) the free body.
 
     Parameters

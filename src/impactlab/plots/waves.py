@@ -26,6 +26,7 @@ from ..inversion import (
     poles,
     talbot_contour,
 )
+from .style import COLUMN_WIDTH, SMALL
 
 __all__ = [
     "p0_slope",
@@ -90,7 +91,7 @@ def plot_characteristics(solution, t_max: float = 4.0, nx: int = 161, nt: int = 
     t = np.linspace(0.0, t_max, nt)
     P = solution.P(x[None, :], t[:, None]) / solution.params.V
     lim = float(np.max(np.abs(P))) or 1.0
-    fig, ax = plt.subplots(figsize=(6.4, 5.2), layout="constrained")
+    fig, ax = plt.subplots(figsize=(6.0, 5.0), layout="constrained")
     mesh = ax.pcolormesh(x, t, P, shading="auto", cmap="RdBu_r",
                          norm=TwoSlopeNorm(0.0, -lim, lim), rasterized=True)
     fig.colorbar(mesh, ax=ax, label=r"$P(x,t)/V$")
@@ -105,7 +106,7 @@ def plot_characteristics(solution, t_max: float = 4.0, nx: int = 161, nt: int = 
     ax.set_title(r"$P(x,t)/V$ and the characteristics $t \mp x = n$")
     ax.plot([], [], color="k", lw=0.7, label=r"$t - x = n$ (moving to $x = 1$)")
     ax.plot([], [], color="k", lw=0.7, ls="--", label=r"$t + x = n$ (moving to $x = 0$)")
-    ax.legend(loc="upper center", fontsize="small", framealpha=0.9)
+    ax.legend(loc="upper center", fontsize=SMALL, framealpha=0.9)
     return fig
 
 
@@ -136,7 +137,8 @@ def plot_traversals(solution, closed: ResidueClosedForm, t_max: float | None = N
     t_max = min(t_max, solution.t_end)
     t = _time_grid(0.0, t_max, n_points)
     V = solution.params.V
-    fig, axes = plt.subplots(3, 1, figsize=(8.6, 7.6), sharex=True, layout="constrained")
+    fig, axes = plt.subplots(3, 1, figsize=(COLUMN_WIDTH, 7.6), sharex=True,
+                             layout="constrained")
     ax = axes[0]
     ax.plot(t, solution.P0(t) / V, color="k", lw=2.4, alpha=0.35, label="exact (library)")
     partial = np.zeros_like(t)
@@ -149,16 +151,16 @@ def plot_traversals(solution, closed: ResidueClosedForm, t_max: float | None = N
         own = on & (t < m + 1)  # where S_m is the solution and S_{m+1} is not yet
         late = t >= m + 1
         ax.plot(t[own], partial[own] / V, color=color, lw=1.4,
-                label=rf"$S_{m}$ = terms $0..{m}$: the solution for $t < {m + 1}$")
+                label=rf"$S_{m}$: solution for $t < {m + 1}$")
         ax.plot(t[late], partial[late] / V, color=color, lw=1.0, ls=":")
-        axes[1].plot(t, term / V, color=color, lw=1.3, label=rf"$p_{m}(t-{m})$, on at $t={m}$")
-    ax.plot([], [], color="0.3", lw=1.0, ls=":", label=r"$S_m$ continued past $t = m+1$")
+        axes[1].plot(t, term / V, color=color, lw=1.3, label=rf"$p_{m}(t-{m})$")
+    ax.plot([], [], color="0.3", lw=1.0, ls=":", label=r"$S_m$ past $t = m+1$")
     ax.set_ylabel(P_LABEL)
     ax.set_title("contrecoup pressure: partial sums of the traversal terms")
-    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.legend(fontsize=SMALL, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[1].set_ylabel(r"term$/V$")
     axes[1].set_title("one term per traversal")
-    axes[1].legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    axes[1].legend(fontsize=SMALL, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     slope = p0_slope(solution, t)
     axes[2].plot(t, slope / V, color="k", lw=1.2)
     axes[2].set_ylabel(r"$\partial_t P(0,t)/V$")
@@ -193,8 +195,9 @@ def plot_cancellation(studies, double: DoubleRootLoss | None = None, names=None)
     names = names or [f"$\\mu={c.params.mu:g}$, $K={c.params.K:g}$, $\\zeta={c.params.zeta:g}$"
                       for c in studies]
     ncols = 2 if double is not None else 1
-    fig, axes = plt.subplots(1, ncols, figsize=(9.6 if ncols == 2 else 6.0, 4.8),
+    fig, axes = plt.subplots(ncols, 1, figsize=(COLUMN_WIDTH, 4.4 * ncols),
                              layout="constrained", squeeze=False)
+    axes = axes.T  # one row: axes[0, 0] the whole contact, axes[0, 1] the double root
     ax = axes[0, 0]
     styles = ["-", "-.", ":"]
     style_handles = {}
@@ -209,11 +212,11 @@ def plot_cancellation(studies, double: DoubleRootLoss | None = None, names=None)
         ax.plot(c.t, c.log_magnitude, color=color, ls="--", lw=0.9, alpha=0.7)
     style_handles[r"$\log_{10}$(sum of |terms| / scale)"] = Line2D([], [], color="0.3", ls="--",
                                                                    lw=0.9)
-    leg = ax.legend(style_handles.values(), style_handles.keys(), fontsize="x-small",
-                    loc="upper left", title="closed form", title_fontsize="x-small")
+    leg = ax.legend(style_handles.values(), style_handles.keys(), fontsize=SMALL,
+                    loc="upper left", title="closed form", title_fontsize=SMALL)
     ax.add_artist(leg)
     ax.legend([Line2D([], [], color=f"C{i}", lw=2) for i in range(len(studies))], names,
-              fontsize="small", loc="lower right")
+              fontsize=SMALL, loc="lower right")
     ax.set_xlabel(T_LABEL + r"  (= number of traversals)")
     ax.set_ylabel("decimal digits lost")
     ax.set_title("closed form over a whole contact")
@@ -228,7 +231,7 @@ def plot_cancellation(studies, double: DoubleRootLoss | None = None, names=None)
         ax.set_xlabel(r"$\log_{10}(|r_1| / |r_1 - r_2|)$  (closeness to a double root of $E_+$)")
         ax.set_ylabel(f"decimal digits lost (at {double.dps} digits)")
         ax.set_title("first traversals near a double root")
-        ax.legend(fontsize="small")
+        ax.legend(fontsize=SMALL)
         ax.grid(alpha=0.3)
         ax.set_ylim(bottom=0)
     return fig
@@ -244,7 +247,7 @@ def plot_inversion_errors(cases: dict):
         The errors are relative to the largest ``|P(0,t)|`` of the contact and
         drawn on a log scale; the integers t = n (wave arrivals) are marked.
     """
-    fig, axes = plt.subplots(len(cases), 1, figsize=(7.0, 3.3 * len(cases)),
+    fig, axes = plt.subplots(len(cases), 1, figsize=(COLUMN_WIDTH, 3.3 * len(cases)),
                              layout="constrained", squeeze=False)
     for ax, (title, errs) in zip(axes[:, 0], cases.items(), strict=True):
         t_hi = 0.0
@@ -262,7 +265,7 @@ def plot_inversion_errors(cases: dict):
         ax.set_xlim(0, t_hi * 1.02)
         ax.set_ylabel(r"$|P_{\rm inv} - P|/\max|P(0,t)|$")
         ax.set_title(title)
-        ax.legend(fontsize="x-small", loc="lower right")
+        ax.legend(fontsize=SMALL, loc="lower right")
         ax.grid(alpha=0.3, which="major", axis="y")
     axes[-1, 0].set_xlabel(T_LABEL + r"  (grey lines: $t = n$)")
     return fig
@@ -286,7 +289,7 @@ def plot_poles_and_degrees(params, study: DegreeStudy, contour_degrees=(50, 200,
     n_acoustic : int
         Number of acoustic poles to draw.
     """
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.6, 4.6), layout="constrained")
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 8.0), layout="constrained")
     pl = poles(params, n_acoustic)
     y_top = float(np.max(pl.imag)) * 1.08
     for i, M in enumerate(contour_degrees):
@@ -304,7 +307,7 @@ def plot_poles_and_degrees(params, study: DegreeStudy, contour_degrees=(50, 200,
     ax.set_xlabel(r"Re $s$")
     ax.set_ylabel(r"Im $s$")
     ax.set_title(rf"poles of $P(0,s)$; Talbot contours for $t = {study.t:.2f}$")
-    ax.legend(fontsize="small", loc="upper right")
+    ax.legend(fontsize=SMALL, loc="upper right")
     for method, degs in study.degrees.items():
         bx.loglog(degs, np.maximum(study.error[method], 1e-17), "o-",
                   color=METHOD_COLORS.get(method), label=METHOD_LABELS.get(method, method))
@@ -313,5 +316,5 @@ def plot_poles_and_degrees(params, study: DegreeStudy, contour_degrees=(50, 200,
     bx.set_ylabel(r"$|P_{\rm inv} - P|/\max|P(0,t)|$" + f" at $t = {study.t:.2f}$")
     bx.set_title("more terms: the error falls in steps, slowly")
     bx.grid(alpha=0.3)
-    bx.legend(fontsize="small")
+    bx.legend(fontsize=SMALL)
     return fig

@@ -1,0 +1,101 @@
+"""One style for every figure of the book: sized for its column, lettered to be read there.
+
+The book's text column is :data:`COLUMN_PX` CSS pixels wide at a 1280 px window. A
+figure saved as SVG is shown at its size in inches times 96 px, so a figure at most
+:data:`COLUMN_WIDTH` inches wide is shown at its natural size, and its text at the
+point size it was set in. Every plot function of :mod:`impactlab.plots` draws at most
+that wide and sets no text smaller than :data:`MIN_FONT`.
+
+:func:`book_style` is called by each chapter's first cell: it makes the notebook's
+inline figures SVG (vector, sharp at any zoom) and applies :data:`RC`.
+"""
+
+from __future__ import annotations
+
+import matplotlib as mpl
+
+__all__ = [
+    "COLUMN_PX",
+    "CSS_DPI",
+    "COLUMN_WIDTH",
+    "FONT",
+    "SMALL",
+    "TITLE",
+    "MIN_FONT",
+    "RC",
+    "figsize",
+    "book_style",
+]
+
+#: Width of the book's text column in CSS pixels at a 1280 px window.
+COLUMN_PX = 688
+#: CSS pixels per inch: an SVG figure w inches wide is shown w * 96 px wide.
+CSS_DPI = 96
+#: Width in inches of a full-column figure, a little under COLUMN_PX / CSS_DPI
+#: (7.17 in) so that the tight bounding box of the saved figure still fits.
+COLUMN_WIDTH = 6.8
+#: Body text of figures (axis labels), in points.
+FONT = 10.0
+#: Legends, annotations, tick labels: the smallest size used, in points.
+SMALL = 9.0
+#: Panel titles, in points.
+TITLE = 10.0
+#: No text of a figure, at the size shown in the column, is smaller than this (points).
+MIN_FONT = 9.0
+
+#: The matplotlib settings :func:`book_style` applies.
+RC = {
+    "figure.figsize": (COLUMN_WIDTH, 4.0),
+    "font.size": FONT,
+    "axes.titlesize": TITLE,
+    "axes.labelsize": FONT,
+    "xtick.labelsize": SMALL,
+    "ytick.labelsize": SMALL,
+    "legend.fontsize": SMALL,
+    "legend.title_fontsize": SMALL,
+    "figure.titlesize": TITLE,
+    # rasterized parts of a vector figure (heat maps) at twice the screen's density
+    "savefig.dpi": 2 * CSS_DPI,
+    "figure.dpi": CSS_DPI,
+}
+
+
+def figsize(height: float, width: float = COLUMN_WIDTH) -> tuple[float, float]:
+    """A figure size in inches: ``width`` (default the column's) by ``height``.
+
+    Raises
+    ------
+    ValueError
+        If ``width`` exceeds :data:`COLUMN_WIDTH` or either is not positive.
+    """
+    if not 0 < width <= COLUMN_WIDTH:
+        raise ValueError(f"width must be in (0, {COLUMN_WIDTH}] inches, got {width!r}")
+    if not height > 0:
+        raise ValueError(f"height must be > 0 inches, got {height!r}")
+    return (float(width), float(height))
+
+
+def book_style(formats=("svg",)) -> None:
+    """Set up a chapter's figures: inline output as SVG, the style :data:`RC`.
+
+    Call it in the first cell of a chapter (a notebook run by IPython). Outside
+    IPython only the matplotlib settings are applied.
+
+    Parameters
+    ----------
+    formats : sequence of str
+        The inline backend's output formats (IPython's
+        ``InlineBackend.figure_formats``); default vector SVG only.
+    """
+    import matplotlib.pyplot  # noqa: F401  (activates the inline backend, which sets its rc)
+
+    mpl.rcParams.update(RC)
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython is a dependency of the book extra
+        return
+    if get_ipython() is None:
+        return
+    from matplotlib_inline.backend_inline import set_matplotlib_formats
+
+    set_matplotlib_formats(*formats)
