@@ -168,6 +168,38 @@ def test_nonuniform_samples_reach_the_same_maximum():
     assert res.value == pytest.approx(base.value, rel=1e-3)
 
 
+def _all_pairs(t, a, W):
+    """O(n^2) search with scipy's cumulative trapezoid (same-sign samples only)."""
+    C = integrate.cumulative_trapezoid(np.abs(a), t, initial=0.0)
+    span = t[None, :] - t[:, None]
+    D = C[None, :] - C[:, None]
+    ok = (span > 0) & (span <= W * (1 + 1e-9))
+    val = np.where(ok, np.abs(D) ** 2.5 / np.where(ok, span, 1.0) ** 1.5, -1.0)
+    i, j = np.unravel_index(np.argmax(val), val.shape)
+    return val[i, j], t[i], t[j]
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_pulses_against_all_pairs(seed):
+    rng = np.random.default_rng(seed)
+    n = 700
+    t = np.cumsum(rng.uniform(0.2e-4, 1.8e-4, n))  # non-uniform, about 70 ms
+    x = (t - t[0]) / (t[-1] - t[0])
+    # a broad pulse, a spike at a random place and noise, all >= 0
+    a = (60 * np.sin(np.pi * x) ** 2 + 400 * np.exp(-(((x - rng.uniform()) / 0.004) ** 2))
+         + rng.uniform(0, 15, n))
+    for W in (cr.HIC15, cr.HIC36, 0.002):
+        res = cr.hic_samples(t, a, W)
+        ref, t1, t2 = _all_pairs(t, a, W)
+        assert res.value == pytest.approx(ref, rel=1e-12)
+        assert (res.t1, res.t2) == pytest.approx((t1, t2), abs=1e-15)
+
+
+def test_window_shorter_than_the_samples():
+    with pytest.raises(ValueError, match="shorter than every sample spacing"):
+        cr.hic_samples([0.0, 0.01, 0.02], [1.0, 1.0, 1.0], 0.005)
+
+
 def test_sign_change_inside_a_step_is_integrated_as_the_linear_interpolant():
     # a goes from +1 to -1 over one step of 1 ms: |a| integrates to 0.5 ms, not 0
     res = cr.hic_samples([0.0, 0.001], [1.0, -1.0], cr.HIC15)
@@ -391,4 +423,16 @@ def test_survey_marks_unfinished_contacts():
     recs = cr.survey([preset("table1"), Params(mu=0.5, K=1e-4, zeta=2.0)], sc, max_time=100.0)
     assert recs[0]["ended"] and not recs[1]["ended"]
     assert set(recs[1]) == {"mu", "K", "zeta", "V", "ended"}
-    assert recs[0]["hic15"].resolution == pytest.approx(1e-4, rel=1e-9)
+    assert recs[0]["hic15"].resolution == pytest.approx(2e-5, rel=1e-9)  # every step
+
+
+def test_survey_end_step_keeps_whole_windows():
+    sc = cr.paper_scales()
+    short = solve_fd(preset("table1"), method="fd-hermite", dt=0.02)
+    assert cr.survey_end_step(short, sc) == 0.02
+    long = solve_fd(Params(mu=0.05, K=1e-4, zeta=0.5), method="fd-hermite", dt=0.02)
+    step = cr.survey_end_step(long, sc, max_ends=4000)
+    k = round(step / 0.02)
+    assert k * 0.02 == pytest.approx(step, rel=1e-12)
+    assert long.t_contact / step <= 4000
+    assert 750 % k == 0 and 1800 % k == 0  # 15 and 36 ms are whole numbers of ends

@@ -35,11 +35,15 @@ Algorithm and resolution
 ------------------------
 With the cumulative integral ``C(t) = int_0^t |a|``, the integral over any window is
 ``C(t_2) - C(t_1)``. Window ends are restricted to the sample times; all pairs with
-``t_2 - t_1 <= W`` are scanned by lag (index difference k = 1, 2, ...), each lag
-vectorised over all start indices, stopping at the first lag for which no pair fits
-in the window: O(n w) work for n samples and w samples per window, exact over those
-pairs. For an exact solution the samples are a uniform grid of step ``dt`` (in l/c)
-and ``C`` is exact there: ``C`` is the sum of ``|u_t(b_{k+1}) - u_t(b_k)|`` between the
+``t_2 - t_1 <= W`` are searched, exactly: by lag (index difference k = 1, 2, ...),
+each lag vectorised over the start indices, O(n w) work at most for n samples and w
+samples per window. Starts that cannot win are skipped: a window from t_1 has a mean
+of at most the largest step mean ``(C_{n+1} - C_n)/(t_{n+1} - t_n)`` within W of
+t_1, and an integral of at most that of the full window, which bounds its HIC; the
+starts whose bound is below a value already reached (by lags 1, 2, 4, ... and the
+full windows) are dropped, which for a long pulse leaves those near its maximum.
+For an exact solution the samples are a uniform grid of step ``dt`` (in l/c) and
+``C`` is exact there: ``C`` is the sum of ``|u_t(b_{k+1}) - u_t(b_k)|`` between the
 sign changes ``b_k`` of ``u_tt`` (the zeros of the series' derivative), so the only
 approximation is that window ends lie on the grid: an error of second order in
 ``dt`` at an interior maximum, and of first order (up to a fraction ``dt/W``)
@@ -47,7 +51,11 @@ when the window limit is active and W is not a whole number of steps (at the
 paper's scales W = 15 and 36 time units, whole multiples of the default step).
 For sampled data ``C`` integrates the piecewise linear interpolant of ``|a|``
 exactly (the trapezoid rule, with the zero crossing inside a step where ``a``
-changes sign); for a finite-difference solution the
+changes sign). For a finite-difference solution ``C`` is built from the
+method's own velocity instead, ``|u_t(t_{n+1}) - u_t(t_n)|`` on each step where
+``u_tt`` keeps its sign (the interpolant where it changes sign): for fd-hermite
+this is fourth-order accurate, and it resolves the impact spike of a light,
+heavily damped container that the trapezoid rule on ``u_tt`` would not; the
 window ends may be thinned to every few grid samples (``end_step``) while ``C``
 still uses all of them. The largest spacing of the window ends is returned as
 ``HICResult.resolution``.
@@ -60,7 +68,7 @@ Lankarani H. M. (1998), The Head Injury Criterion (HIC) functional, Applied
 Mathematics and Computation 96, 1-16.
 """
 
-from .hic import (
+from .history import (
     G0,
     HIC15,
     HIC36,
@@ -78,6 +86,7 @@ from .studies import (
     match_parameter,
     speed_for_hic,
     survey,
+    survey_end_step,
     widest_pressure_pair,
 )
 
@@ -93,6 +102,7 @@ __all__ = [
     "peak_g",
     "impact_criteria",
     "survey",
+    "survey_end_step",
     "match_parameter",
     "criterion_measure",
     "equal_criterion_partner",

@@ -18,11 +18,12 @@ from ..exact import ExactSolution, solve_exact
 from ..fd import solve_fd
 from ..fd.solution import FDSolution
 from ..params import Params, Scales, check_real
-from .hic import HIC15, HIC36, _check_scales, hic, peak_g
+from .history import HIC15, HIC36, _check_scales, hic, peak_g
 
 __all__ = [
     "impact_criteria",
     "survey",
+    "survey_end_step",
     "match_parameter",
     "criterion_measure",
     "equal_criterion_partner",
@@ -66,8 +67,30 @@ def impact_criteria(source, scales: Scales, *, dt: float = 0.01,
             "t_p0_min": pm.t * scales.time, "contact": source.t_contact * scales.time}
 
 
+def survey_end_step(sol: FDSolution, scales: Scales, max_ends: int = 4000) -> float:
+    """Spacing of the HIC window ends for :func:`survey`: the grid's, or coarser for a long contact.
+
+    The smallest whole multiple ``k dt`` of the solution's step that leaves at most
+    about ``max_ends`` window ends over the contact, preferring a k that divides
+    both windows (15 and 36 ms) into whole steps when they are whole numbers of
+    grid steps, so that a window of exactly W stays available.
+    """
+    max_ends = int(check_real("max_ends", max_ends, low=1.0, allowed="max_ends >= 2"))
+    n = sol.t_contact / sol.dt
+    need = max(1, math.ceil(n / max_ends))
+    if need == 1:
+        return sol.dt
+    steps = [W / (scales.time * sol.dt) for W in (HIC15, HIC36)]
+    if all(abs(x - round(x)) < 1e-6 for x in steps):
+        g = math.gcd(*(round(x) for x in steps))
+        fits = [k for k in range(need, g + 1) if g % k == 0]
+        if fits:
+            return fits[0] * sol.dt
+    return need * sol.dt
+
+
 def survey(params_list, scales: Scales, *, method: str = "fd-hermite", dt: float = 0.02,
-           end_step: float | None = 0.1, max_time: float | None = None) -> list[dict]:
+           max_ends: int = 4000, max_time: float | None = None) -> list[dict]:
     """:func:`impact_criteria` for many parameter sets, solved by finite differences.
 
     Parameters
@@ -79,9 +102,12 @@ def survey(params_list, scales: Scales, *, method: str = "fd-hermite", dt: float
         order, fast).
     dt : float, optional
         Time step in l/c (default 0.02).
-    end_step : float, optional
-        Spacing of the HIC window ends in l/c (default 0.1: 0.1 ms at the paper's
-        scales, the 10 kHz of crash-test data); None for every grid sample.
+    max_ends : int, optional
+        The HIC window ends are every grid sample, or, for a contact longer than
+        ``max_ends`` steps, thinned by :func:`survey_end_step` (the integral still
+        uses every sample). A long contact is a slow pulse, for which the coarser
+        ends cost little accuracy; the ``resolution`` of each record says what was
+        used.
     max_time : float, optional
         Passed to :func:`solve_fd`.
 
@@ -99,7 +125,8 @@ def survey(params_list, scales: Scales, *, method: str = "fd-hermite", dt: float
         if not sol.contact_ended:
             out.append({**p.as_dict(), "ended": False})
             continue
-        out.append({**impact_criteria(sol, scales, end_step=end_step), "ended": True})
+        step = survey_end_step(sol, scales, max_ends)
+        out.append({**impact_criteria(sol, scales, end_step=step), "ended": True})
     return out
 
 

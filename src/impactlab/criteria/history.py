@@ -32,6 +32,10 @@ __all__ = [
 HIC15 = 0.015
 HIC36 = 0.036
 
+#: Window pairs (or blocks) evaluated at once by the scan (memory: a few arrays of
+#: this size).
+_BLOCK = 1 << 18
+
 #: Relative slack when comparing a window length to W: a window of exactly W built
 #: from float sample times may exceed W by a rounding error.
 _WINDOW_RTOL = 1e-9
@@ -103,35 +107,88 @@ def _check_window(window) -> float:
                       allowed="0 < window <= 1 s (HIC15: 0.015, HIC36: 0.036)")
 
 
-def _cumulative_abs(t: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """int_0^t |a| of the piecewise-linear interpolant of the samples, at the samples."""
+def _cumulative_abs(t: np.ndarray, a: np.ndarray, v: np.ndarray | None = None) -> np.ndarray:
+    """int_0^t |a| at the samples.
+
+    Without ``v``: of the piecewise-linear interpolant of ``a`` (the trapezoid rule,
+    with the zero crossing inside a step where ``a`` changes sign). With ``v`` (the
+    velocity, the integral of ``a``): ``|v_{n+1} - v_n|`` on the steps where ``a``
+    keeps its sign, the interpolant's value where it changes sign.
+    """
     h = np.diff(t)
     a0, a1 = a[:-1], a[1:]
     same = a0 * a1 >= 0
     m0, m1 = np.abs(a0), np.abs(a1)
     s = m0 + m1
-    cross = np.divide(a0 * a0 + a1 * a1, 2.0 * s, out=np.zeros_like(s), where=s > 0)
-    pieces = np.where(same, 0.5 * (m0 + m1), cross) * h
-    return np.concatenate([[0.0], np.cumsum(pieces)])
+    cross = np.divide(a0 * a0 + a1 * a1, 2.0 * s, out=np.zeros_like(s), where=s > 0) * h
+    steady = 0.5 * (m0 + m1) * h if v is None else np.abs(np.diff(v))
+    return np.concatenate([[0.0], np.cumsum(np.where(same, steady, cross))])
+
+
+def _window_values(t, C, i, j):
+    """span * mean**2.5 of the windows [t_i, t_j] (index arrays, j > i)."""
+    span = t[j] - t[i]
+    r = (C[j] - C[i]) / span  # the window's mean |a|, >= 0
+    return r * r * np.sqrt(r) * span  # without a power function
 
 
 def _scan(t: np.ndarray, C: np.ndarray, window: float) -> tuple[float, int, int]:
-    """max over sample pairs i < j, t_j - t_i <= window, of D^2.5 / dt^1.5."""
+    """max over sample pairs i < j, t_j - t_i <= window, of (C_j - C_i)**2.5 / span**1.5.
+
+    Exact over the pairs, by branch and bound. The window ends j of each start i
+    are cut into blocks of s consecutive indices [j_a, j_b] (s about the square
+    root of the samples per window). C is nondecreasing, so every window of the
+    block has a value at most (C[j_b] - C[i])**2.5 / (t[j_a] - t[i])**1.5; the
+    windows [i, j_b] give a value actually reached. Only the blocks whose bound
+    reaches the best value so far are searched pair by pair.
+    """
     limit = window * (1.0 + _WINDOW_RTOL)
-    best, bi, bj = -1.0, 0, 1
     n = t.size
-    for k in range(1, n):
-        span = t[k:] - t[:-k]
-        ok = span <= limit
-        if not ok.any():
-            break  # t increasing: every longer lag is longer still
-        r = (C[k:] - C[:-k]) / span  # the window's mean |a|, >= 0
-        val = r * r * np.sqrt(r) * span  # span * r**2.5, without a power function
-        if not ok.all():
-            val[~ok] = -1.0
-        i = int(np.argmax(val))
-        if val[i] > best:
-            best, bi, bj = float(val[i]), i, i + k
+    jend = np.searchsorted(t, t + limit, side="right") - 1  # longest window from i
+    starts = np.nonzero(jend > np.arange(n))[0]
+    if starts.size == 0:
+        raise ValueError(f"window = {window!r} s is shorter than every sample spacing "
+                         f"(smallest {float(np.min(np.diff(t))):.3g} s)")
+    je = jend[starts]
+    w = int(np.max(je - starts))
+    size = max(1, math.isqrt(w))
+    nblock = -(-w // size)
+    offs = np.arange(nblock) * size
+    rows = max(1, _BLOCK // nblock)
+
+    def blocks(k0):
+        """For starts[k0:k0+rows]: i, j_a, j_b (2-D) and the mask of real blocks."""
+        ii = starts[k0 : k0 + rows, None]
+        ee = je[k0 : k0 + rows, None]
+        ja = ii + 1 + offs[None, :]
+        ok = ja <= ee
+        jb = np.minimum(ja + size - 1, ee)
+        return np.broadcast_to(ii, ja.shape)[ok], ja[ok], jb[ok]
+
+    best, bi, bj = -1.0, 0, 1
+    for k0 in range(0, starts.size, rows):  # a value reached: the block ends
+        ii, _, jb = blocks(k0)
+        vals = _window_values(t, C, ii, jb)
+        k = int(np.argmax(vals))
+        if vals[k] > best:
+            best, bi, bj = float(vals[k]), int(ii[k]), int(jb[k])
+    sub = np.arange(size)
+    for k0 in range(0, starts.size, rows):
+        ii, ja, jb = blocks(k0)
+        d = C[jb] - C[ii]
+        bound = d * d * np.sqrt(d) / (t[ja] - t[ii]) ** 1.5
+        keep = bound >= best * (1.0 - 1e-12)
+        ii, ja, jb = ii[keep], ja[keep], jb[keep]
+        step = max(1, _BLOCK // size)
+        for c0 in range(0, ii.size, step):  # every pair of the surviving blocks
+            i2 = ii[c0 : c0 + step, None]
+            j2 = ja[c0 : c0 + step, None] + sub[None, :]
+            ok = j2 <= jb[c0 : c0 + step, None]
+            i2, j2 = np.broadcast_to(i2, j2.shape)[ok], j2[ok]
+            vals = _window_values(t, C, i2, j2)
+            k = int(np.argmax(vals))
+            if vals[k] > best:
+                best, bi, bj = float(vals[k]), int(i2[k]), int(j2[k])
     return best, bi, bj
 
 
@@ -220,9 +277,11 @@ def _fd_samples(sol: FDSolution):
                          f"whole pulse (raise max_time)")
     tc = sol.t_contact
     keep = sol.t < tc
+    end = sol.at([tc])
     t = np.append(sol.t[keep], tc)
-    a = np.append(sol.a[keep], float(sol.at([tc])["a"][0]))
-    return t, a
+    a = np.append(sol.a[keep], float(end["a"][0]))
+    v = np.append(sol.v[keep], float(end["v"][0]))
+    return t, a, v
 
 
 def acceleration_history(source, scales: Scales, *, V: float = 1.0):
@@ -253,7 +312,7 @@ def acceleration_history(source, scales: Scales, *, V: float = 1.0):
         ts, ag = _units(scales, source.params.V)
         return t * ts, source.a(t) * ag
     if isinstance(source, FDSolution):
-        t, a = _fd_samples(source)
+        t, a, _ = _fd_samples(source)
         ts, ag = _units(scales, source.params.V)
         return t * ts, a * ag
     t, a = _dimensionless_samples(source, V)
@@ -352,10 +411,10 @@ def hic(source, scales: Scales, window: float = HIC15, *, dt: float = 0.01,
                        t_peak=pk.t * ts, peak=abs(pk.value) * ag)
     if isinstance(source, FDSolution):
         stride = _end_stride(end_step, source.dt)
-        t, a = _fd_samples(source)
+        t, a, v = _fd_samples(source)
         ts, ag = _units(scales, source.params.V)
         pk = source.accel_peak
-        te, Ce = _ends(t, _cumulative_abs(t, a), stride)
+        te, Ce = _ends(t, _cumulative_abs(t, a, v), stride)
         return _result(te * ts, Ce * ts * ag, None, window,
                        t_peak=pk.t * ts, peak=abs(pk.value) * ag)
     t, a = _dimensionless_samples(source, V)
