@@ -30,9 +30,10 @@ def _histories(sol, scales, n=3001):
 def plot_pair_histories(pairs, scales, *, t_max_ms=None, window=cr.HIC15):
     """Acceleration (top) and contrecoup pressure (bottom) of pairs of impacts.
 
-    One column per pair. Each curve is labelled in the legend with its peak g,
-    HIC and most negative contrecoup pressure; the maximising HIC window of each
-    impact is shaded on the acceleration panel.
+    One column per pair, its legend above it with each impact's peak g, HIC and
+    most negative contrecoup pressure. A bar in each curve's colour at the top of
+    the acceleration panel spans that impact's maximising HIC window; a dot marks
+    each most negative pressure.
 
     Parameters
     ----------
@@ -49,7 +50,7 @@ def plot_pair_histories(pairs, scales, *, t_max_ms=None, window=cr.HIC15):
     matplotlib.figure.Figure
     """
     ncol = len(pairs)
-    fig, axes = plt.subplots(2, ncol, figsize=(min(3.4 * ncol, 6.8), 5.2), sharex="col",
+    fig, axes = plt.subplots(2, ncol, figsize=(min(3.4 * ncol, 6.8), 5.6), sharex="col",
                              squeeze=False, constrained_layout=True)
     tmax = t_max_ms if isinstance(t_max_ms, list | tuple) else [t_max_ms] * ncol
     name = "HIC15" if window == cr.HIC15 else "HIC36" if window == cr.HIC36 else "HIC"
@@ -60,20 +61,28 @@ def plot_pair_histories(pairs, scales, *, t_max_ms=None, window=cr.HIC15):
             color = f"C{k}"
             t, a, p = _histories(sol, scales)
             h = cr.hic(sol, scales, window)
-            ax_a.plot(t, -a, color=color, lw=1.3,
-                      label=f"{label}\n{h.peak_g:.0f} g, {name} {h.value:.0f}")
-            ax_a.axvspan(1e3 * h.t1, 1e3 * h.t2, color=color, alpha=0.12, lw=0)
-            pm = sol.p0_min.value / sol.params.V * scales.pressure / 1e3
-            ax_p.plot(t, p, color=color, lw=1.3, label=f"{label}: min {pm:.0f} kPa")
+            pm = sol.p0_min
+            pm_kpa = pm.value / sol.params.V * scales.pressure / 1e3
+            ax_a.plot(t, -a, color=color, lw=0.9,
+                      label=f"{label}\n{h.peak_g:.0f} g, {name} {h.value:.0f}, "
+                            f"{pm_kpa:.0f} kPa".replace("-", "\u2212"))
+            y = 0.97 - 0.05 * k
+            ax_a.plot([1e3 * h.t1, 1e3 * h.t2], [y, y], color=color, lw=3.0,
+                      solid_capstyle="butt", transform=ax_a.get_xaxis_transform())
+            ax_p.plot(t, p, color=color, lw=0.9)
+            ax_p.plot([1e3 * pm.t * scales.time], [pm_kpa], "o", color=color, ms=5,
+                      mec="black", mew=0.6, zorder=4)
             ends.append(t[-1])
         right = tmax[c] if tmax[c] is not None else max(ends)
+        lo, hi = ax_a.get_ylim()
+        ax_a.set_ylim(lo, hi + 0.15 * (hi - lo))  # room for the window bars
         for ax in (ax_a, ax_p):
             ax.set_xlim(0.0, right)
             ax.grid(alpha=0.3)
             ax.tick_params(labelsize=_FONT)
-        ax_a.set_title(title, fontsize=_FONT + 0.5)
-        ax_a.legend(fontsize=_FONT - 0.5, loc="upper right", handlelength=1.4)
-        ax_p.legend(fontsize=_FONT - 0.5, loc="lower right", handlelength=1.4)
+        ax_a.legend(fontsize=_FONT - 0.5, loc="lower left", bbox_to_anchor=(0.0, 1.01),
+                    title=title, title_fontsize=_FONT, handlelength=1.2, borderaxespad=0.0,
+                    frameon=False, alignment="left")
         ax_p.set_xlabel("time after contact (ms)", fontsize=_FONT)
         if c == 0:
             ax_a.set_ylabel("deceleration $-\\hat a$ (g)", fontsize=_FONT)
@@ -140,5 +149,5 @@ def plot_hic_map(records, *, marks=(), links=(), window_key="hic15", ax=None, li
     ax.tick_params(labelsize=_FONT)
     ax.grid(alpha=0.3, which="both")
     if marks or links or limit is not None:
-        ax.legend(fontsize=_FONT - 0.5, loc="upper left")
+        ax.legend(fontsize=_FONT - 0.5, loc="lower right")
     return fig
