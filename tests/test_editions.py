@@ -15,7 +15,8 @@ INSTRUCTOR = ROOT / "_build" / "html"
 STUDENT = ROOT / "_build" / "student" / "_build" / "html"
 
 SOLUTION = re.compile(r"```\{solution-start\} (\S+)\n(.*?)```\{solution-end\}", re.S)
-EXERCISE = re.compile(r"```\{exercise-start\}\n:label: (\S+)\n```\n(.*?)```\{exercise-end\}", re.S)
+EXERCISE = re.compile(r"```\{exercise-start\}[^\n]*\n:label: (\S+)\n```\n(.*?)```\{exercise-end\}",
+                      re.S)
 
 
 def _norm(text: str) -> str:

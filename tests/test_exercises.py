@@ -24,16 +24,16 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from impactlab_instructor import answers
+from impactlab_instructor.catalogue import exercises
+from impactlab_instructor.registry import labels
+from impactlab_instructor.selfcheck import accepts, box_data
 from scipy.integrate import solve_ivp
 
 from impactlab import Params
 from impactlab.exact import solve_exact
 from impactlab.fd import solve_fd
 from impactlab.presets import PRESETS
-from impactlab_instructor import answers
-from impactlab_instructor.catalogue import exercises
-from impactlab_instructor.registry import labels
-from impactlab_instructor.selfcheck import accepts, box_data
 
 ROOT = Path(__file__).resolve().parents[1]
 G0 = 9.80665
@@ -248,11 +248,13 @@ def test_traversals():
 # numerics
 # ---------------------------------------------------------------------------
 def test_bug_hunt_and_its_fix():
-    from impactlab.exercise_material import suspect_solver
-    from impactlab.fd import reference_grid
     from impactlab_instructor.key.numerics import BUG_DTS, bug_hunt, fixed_solver
 
-    assert len(BUG_DTS) == 4 and all(math.isclose(a, 2 * b) for a, b in zip(BUG_DTS, BUG_DTS[1:]))
+    from impactlab.exercise_material import suspect_solver
+    from impactlab.fd import reference_grid
+
+    assert len(BUG_DTS) == 4
+    assert all(math.isclose(a, 2 * b) for a, b in zip(BUG_DTS[:-1], BUG_DTS[1:], strict=True))
     r = bug_hunt()
     assert r["order_suspect"] < 0.3  # the suspect does not converge
     assert 0.8 < r["order_fixed"] < 1.2  # the named fix restores order one
@@ -498,7 +500,7 @@ def test_the_browser_script_agrees_with_the_build():
     node = shutil.which("node")
     assert node, "node is needed (make test runs node --test web/test/)"
     cases = []
-    for label, name, ans, data in _boxes():
+    for _label, _name, ans, data in _boxes():
         spec = {"kind": data.kind, "salt": data.salt, "grid": data.grid,
                 "hashes": list(data.hashes)}
         inputs = [ans.value] if data.kind == "text" else [

@@ -69,13 +69,17 @@ class ExerciseMeta(SphinxDirective):
             "order": len(env.impactlab_exercises.get(env.docname, [])),
         })
         para = nodes.paragraph(classes=["il-exmeta"])
+        para["il_label"] = label
         para += nodes.strong(text=o["kind"].capitalize())
         para += nodes.Text(f" · {'★' * o['difficulty']} · about {o['time']} min · serves: ")
+        parsed = []
         for i, obj in enumerate(objectives):
             if i:
                 para += nodes.Text("; ")
             inline, msgs = self.state.inline_text(obj, self.lineno)
             para.extend(inline)
+            parsed.append([n.deepcopy() for n in inline])
+        env.impactlab_exercises[env.docname][-1]["objective_nodes"] = parsed
         return [para]
 
 
@@ -107,9 +111,9 @@ class SelfCheck(SphinxDirective):
                  f'data-hashes="{" ".join(data.hashes)}"')
         if data.kind == "number":
             attrs += f' data-grid="{data.grid!r}"'
-            tol = f"Accepted within ±{data.tol:g} of the answer (the check works on a grid " \
-                  f"of ±{data.tol / 4:g}, so anything more than ±{1.25 * data.tol:g} away is " \
-                  "rejected)."
+            tol = (f"Right if within ±{data.tol:g} of the answer. (The check rounds to steps "
+                   f"of {data.tol / 4:g}, so a value up to ±{1.25 * data.tol:g} away may "
+                   "also pass.)")
         else:
             tol = "A short answer: case and spaces do not matter."
         prompt = self.options.get("prompt", "Your answer:")
@@ -151,6 +155,24 @@ class ExerciseIndex(SphinxDirective):
         return [exercise_index("")]
 
 
+def _count_hints(app, doctree):
+    """After sphinx-exercise has nested each gated exercise's content: count its hints
+    (folded admonitions titled "Hint ...") and self-check boxes for the index."""
+    rows = {r["label"]: r for r in getattr(app.env, "impactlab_exercises", {}).get(
+        app.env.docname, [])}
+    for para in doctree.findall(nodes.paragraph):
+        label = para.get("il_label")
+        if label not in rows:
+            continue
+        box = para.parent
+        hints = [a for a in box.findall(nodes.admonition)
+                 if a.children and isinstance(a[0], nodes.title)
+                 and a[0].astext().startswith("Hint")]
+        checks = [r for r in box.findall(nodes.raw) if MARKER in r.astext()]
+        rows[label]["hints"] = len(hints)
+        rows[label]["selfchecks"] = len(checks)
+
+
 def _purge(app, env, docname):
     if hasattr(env, "impactlab_exercises"):
         env.impactlab_exercises.pop(docname, None)
@@ -187,7 +209,8 @@ def _resolve_index(app, doctree, fromdocname):
         order = sorted(rows_by_doc)
     for node in list(doctree.findall(exercise_index)):
         table = nodes.table(classes=["il-exercise-index"])
-        cols = ("exercise", "chapter", "kind", "difficulty", "time", "objectives served")
+        cols = ("exercise", "chapter", "kind", "difficulty", "time", "hints", "self-check",
+                "objectives served")
         tgroup = nodes.tgroup(cols=len(cols))
         table += tgroup
         for _ in cols:
@@ -209,18 +232,31 @@ def _resolve_index(app, doctree, fromdocname):
                 title = ex["title"]
                 ref = nodes.reference("", "", refuri=uri)
                 ref += nodes.Text(title)
-                chap = nodes.reference("", "", refuri=app.builder.get_relative_uri(fromdocname, doc))
+                chap_uri = app.builder.get_relative_uri(fromdocname, doc)
+                chap = nodes.reference("", "", refuri=chap_uri)
                 chap += nodes.Text(_title_of(env, doc))
                 cells = [nodes.paragraph("", "", ref), nodes.paragraph("", "", chap),
                          nodes.paragraph(text=ex["kind"]),
                          nodes.paragraph(text="★" * ex["difficulty"]),
                          nodes.paragraph(text=f"{ex['time']} min"),
-                         nodes.paragraph(text="; ".join(ex["objectives"]))]
+                         nodes.paragraph(text=str(ex.get("hints", 0))),
+                         nodes.paragraph(text=str(ex.get("selfchecks", 0) or "–")),
+                         _objectives_cell(ex)]
                 for cell in cells:
                     row += nodes.entry("", cell)
                 body += row
         summary = nodes.paragraph(text=f"{n} exercises.", classes=["il-exercise-count"])
         node.replace_self([summary, table])
+
+
+def _objectives_cell(ex):
+    para = nodes.paragraph()
+    for i, parsed in enumerate(ex.get("objective_nodes") or [[nodes.Text(o)]
+                                                           for o in ex["objectives"]]):
+        if i:
+            para += nodes.Text("; ")
+        para.extend(n.deepcopy() for n in parsed)
+    return para
 
 
 def _copy_assets(app):
@@ -248,6 +284,7 @@ def setup(app: Any) -> dict[str, Any]:
     app.add_role("explorer", _explorer_role)
     app.connect("env-purge-doc", _purge)
     app.connect("env-merge-info", _merge)
+    app.connect("doctree-read", _count_hints)
     app.connect("doctree-resolved", _resolve_index)
     app.connect("builder-inited", _copy_assets)
     app.connect("html-page-context", _page_context, priority=450)
