@@ -78,7 +78,7 @@ def test_every_figure_fits_the_column_with_text_of_at_least_9_pt(sols, fixed_K, 
 
 
 def test_figsize_is_for_the_column():
-    assert figsize(3.0) == (6.8, 3.0)
+    assert figsize(3.0) == (6.5, 3.0)
     with pytest.raises(ValueError, match="width"):
         figsize(3.0, width=9.5)
     with pytest.raises(ValueError, match="height"):
@@ -204,7 +204,7 @@ def test_helmet_labels_are_not_crossed_by_arrows():
 
 
 def test_sweep_reference_lines_are_distinct_and_labelled():
-    recs = compare.sweep([Params(mu=0.5, K=0.01, zeta=z) for z in (0.0, 0.3, 0.6)], full=False)
+    recs = compare.sweep([Params(mu=0.5, K=0.01, zeta=z) for z in (0.0, 0.5, 1.0)], full=False)
     vl = [(0.05, "Fig. 4"), (0.1, "Fig. 5"), (0.5, "Fig. 6")]
     fig = h.plot_sweep(recs, "zeta", [["p0_min"]], vlines=vl)
     ax = fig.axes[0]
@@ -215,8 +215,13 @@ def test_sweep_reference_lines_are_distinct_and_labelled():
     assert len(colors) == 3 and len(styles) == 3
     legend = [t.get_text() for t in ax.get_legend().get_texts()]
     assert all(lab in legend for _, lab in vl)
-    written = [t.get_text() for t in ax.texts]
-    assert all(lab in written for _, lab in vl)  # also written at the top of each line
+    written = [t for t in ax.texts if t.get_text() in {lab for _, lab in vl}]
+    assert sorted(t.get_text() for t in written) == [lab for _, lab in vl]  # at each top
+    boxes = [text_box(t, fig) for t in written]  # Figs. 4 and 5 are close: not on each other
+    for i in range(len(boxes)):
+        for j in range(i):
+            assert not boxes_overlap(boxes[i], boxes[j]), (written[i].get_text(),
+                                                           written[j].get_text())
 
 
 def test_fig2_curves_differ_in_colour_or_dash():

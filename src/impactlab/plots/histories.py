@@ -407,12 +407,27 @@ def plot_sweep(records: list[dict], x: str, panels, logx: bool = False,
         else:
             ax.set_yscale(sc)
     axes[-1].set_xlabel(SWEEP_LABELS.get(x, x))
-    for j, (xv, lab) in enumerate(vlines):
-        axes[0].annotate(lab, (xv, 1.0), xycoords=axes[0].get_xaxis_transform(),
-                         xytext=(0, 2), textcoords="offset points", ha="center", va="bottom",
-                         fontsize=SMALL, color=VLINE_STYLES[j % len(VLINE_STYLES)]["color"])
+    # each line's label at its top, raised a row while it would overlap (in x) one placed
+    # before on the same row; widths measured by the renderer
+    rows, levels = [], 0
+    if vlines:
+        fig.canvas.draw()
+        renderer = fig.canvas.get_renderer()
+        for j, (xv, lab) in enumerate(vlines):
+            px = axes[0].transData.transform((xv, 0.0))[0]
+            probe = axes[0].text(0, 0, lab, fontsize=SMALL)
+            half = probe.get_window_extent(renderer).width / 2 + 3.0
+            probe.remove()
+            level = next(k for k in range(len(vlines) + 1)
+                         if all(abs(px - qx) >= half + qh for qx, qh, q in rows if q == k))
+            rows.append((px, half, level))
+            levels = max(levels, level + 1)
+            axes[0].annotate(lab, (xv, 1.0), xycoords=axes[0].get_xaxis_transform(),
+                             xytext=(0, 2 + 1.25 * SMALL * level), textcoords="offset points",
+                             ha="center", va="bottom", fontsize=SMALL,
+                             color=VLINE_STYLES[j % len(VLINE_STYLES)]["color"])
     if title:
-        axes[0].set_title(title, fontsize=TITLE, pad=14 if vlines else 6)
+        axes[0].set_title(title, fontsize=TITLE, pad=6 + 1.25 * SMALL * levels)
     return fig
 
 

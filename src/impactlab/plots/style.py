@@ -27,13 +27,15 @@ __all__ = [
     "book_style",
 ]
 
-#: Width of the book's text column in CSS pixels at a 1280 px window.
-COLUMN_PX = 688
+#: Width in CSS pixels that a figure's image has at a 1280 px window: the 688 px of a
+#: cell's output less the figure's padding (measured in chromium).
+COLUMN_PX = 672
 #: CSS pixels per inch: an SVG figure w inches wide is shown w * 96 px wide.
 CSS_DPI = 96
-#: Width in inches of a full-column figure, a little under COLUMN_PX / CSS_DPI
-#: (7.17 in) so that the tight bounding box of the saved figure still fits.
-COLUMN_WIDTH = 6.8
+#: Width in inches of a full-column figure, under COLUMN_PX / CSS_DPI (7.0 in) so that
+#: the tight bounding box of the saved figure (labels that overhang the figure, and
+#: 0.1 in of padding on each side) still fits.
+COLUMN_WIDTH = 6.5
 #: Body text of figures (axis labels), in points.
 FONT = 10.0
 #: Legends, annotations, tick labels: the smallest size used, in points.
