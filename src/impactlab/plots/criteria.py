@@ -50,7 +50,7 @@ def plot_pair_histories(pairs, scales, *, t_max_ms=None, window=cr.HIC15):
     matplotlib.figure.Figure
     """
     ncol = len(pairs)
-    fig, axes = plt.subplots(2, ncol, figsize=(min(3.4 * ncol, 6.8), 5.6), sharex="col",
+    fig, axes = plt.subplots(2, ncol, figsize=(min(3.4 * ncol, 6.5), 5.6), sharex="col",
                              squeeze=False, constrained_layout=True)
     tmax = t_max_ms if isinstance(t_max_ms, list | tuple) else [t_max_ms] * ncol
     name = "HIC15" if window == cr.HIC15 else "HIC36" if window == cr.HIC36 else "HIC"
@@ -117,7 +117,7 @@ def plot_hic_map(records, *, marks=(), links=(), window_key="hic15", ax=None, li
     if window_key not in ("hic15", "hic36"):
         raise ValueError(f"window_key must be 'hic15' or 'hic36', got {window_key!r}")
     if ax is None:
-        fig, ax = plt.subplots(figsize=(6.8, 4.6), constrained_layout=True)
+        fig, ax = plt.subplots(figsize=(6.5, 4.6), constrained_layout=True)
     fig = ax.figure
     done = [r for r in records if r.get("ended", True)]
     h = np.array([r[window_key].value for r in done])
