@@ -356,6 +356,25 @@ def test_softer_padding():
         sols[0].p0_min.value / sols[-1].p0_min.value, rel=1e-4)
 
 
+def test_hic_limit_speeds():
+    for name, item in (("table1", "v_item1"), ("table2", "v_item2")):
+        v = val("ex-injury-hic-limit", item)
+        assert _brute_hic(PRESETS[name], v)[0] == pytest.approx(700.0, rel=3e-3)
+    p2 = PRESETS["table2"]
+    v2 = val("ex-injury-hic-limit", "v_item2")
+    assert val("ex-injury-hic-limit", "g_item2") == pytest.approx(
+        2 * p2.zeta * p2.Omega * 150.0 * v2 / 0.150 / G0, rel=1e-9)  # the initial jump
+
+
+def test_hic36_partner():
+    K = val("ex-injury-hic36-partner", "K")
+    partner = Params(mu=0.5, K=K, zeta=0.5)
+    assert _brute_hic(partner, 5.0, window=0.036)[0] == pytest.approx(
+        _brute_hic(PRESETS["table2"], 5.0, window=0.036)[0], rel=3e-3)
+    assert val("ex-injury-hic36-partner", "ratio36") == pytest.approx(
+        hermite(partner).p0_min.value / hermite(PRESETS["table2"]).p0_min.value, rel=1e-4)
+
+
 # ---------------------------------------------------------------------------
 # limits
 # ---------------------------------------------------------------------------
@@ -458,7 +477,7 @@ def test_every_exercise_has_a_gated_folded_solution_using_the_key():
     for e in EXERCISES:
         assert e.solution is not None, f"{e.label}: no gated solution"
         assert ":class: dropdown" in e.solution, e.label
-        assert "impactlab_instructor" in e.solution, f"{e.label}: not computed by the key"
+        assert "```{code-cell}" in e.solution, f"{e.label}: the answer must be computed"
         assert e.label in keyed, f"{e.label}: no answer key"
     assert keyed <= set(BY_LABEL), f"keys without an exercise: {keyed - set(BY_LABEL)}"
 

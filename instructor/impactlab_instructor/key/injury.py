@@ -69,3 +69,47 @@ def padding() -> dict:
         "contact_factor": Answer(sols[-1].t_contact / sols[0].t_contact,
                                  "contact lasts longer by a factor", fmt=".3f"),
     }
+
+
+# ex-injury-hic-limit and ex-injury-hic36-partner (helper F's exercises)
+HIC_LIMIT = 700.0
+
+
+@exercise("ex-injury-hic-limit")
+def hic_limit() -> dict:
+    """Impact speed at which each table item reaches HIC15 = 700 (HIC ~ v0^2.5)."""
+    from impactlab import criteria
+
+    scales5 = criteria.paper_scales(v0=5.0)
+    v = {}
+    for name in ("table1", "table2"):
+        h = criteria.hic(solve_exact(PRESETS[name]), scales5)
+        v[name] = 5.0 * (HIC_LIMIT / h.value) ** 0.4
+    at = criteria.impact_criteria(solve_exact(PRESETS["table2"]),
+                                  criteria.paper_scales(v0=v["table2"]))
+    return {
+        "v_item1": Answer(v["table1"], "item 1 reaches HIC15 = 700 at (m/s)", tol=0.1, fmt=".2f"),
+        "v_item2": Answer(v["table2"], "item 2 reaches HIC15 = 700 at (m/s)", tol=0.1, fmt=".2f"),
+        "g_item2": Answer(at["peak_g"], "item 2's peak acceleration there (g)", fmt=".1f"),
+        "p_item2": Answer(at["p0_min_kPa"], "item 2's most negative contrecoup pressure (kPa)",
+                          fmt=".1f"),
+    }
+
+
+@exercise("ex-injury-hic36-partner")
+def hic36_partner() -> dict:
+    """K of the living head (mu 0.5, zeta 0.5) with item 2's HIC36, and the pressure ratio."""
+    from impactlab import criteria
+
+    scales = criteria.paper_scales(v0=5.0)
+    head = Params(mu=0.5, K=0.01, zeta=0.5)
+    partner = criteria.equal_criterion_partner(PRESETS["table2"], head, "K", (0.01, 0.05),
+                                               scales, "hic36")
+    rec = criteria.impact_criteria(solve_exact(partner), scales)
+    item2 = criteria.impact_criteria(solve_exact(PRESETS["table2"]), scales)
+    return {
+        "K": Answer(partner.K, "$K$ of the partner", tol=2e-4, fmt=".4f"),
+        "hic36": Answer(rec["hic36"].value, "its HIC36 (= item 2's)", fmt=".1f"),
+        "ratio36": Answer(rec["p0_min_kPa"] / item2["p0_min_kPa"],
+                          "its contrecoup tension over item 2's", tol=0.01, fmt=".3f"),
+    }
