@@ -5,6 +5,8 @@
 #   make test   the same, plus Debian chromium, then ruff and the whole pytest suite
 #   make lint   ruff only
 #   make lab    JupyterLab in .venv (installed on first use), opening the explorer chapter
+#   make lab-student  JupyterLab on the student edition's solution-free notebooks
+#   make assignments  Otter-Grader assignments of the compute exercises in _build/assignments/
 #   make clean  remove build output (keeps .venv and the downloaded JS assets)
 #   make distclean  also remove .venv and .vendor
 #
@@ -65,10 +67,10 @@ CHROMIUM := /usr/bin/chromium
 # apt-get needs root; CI runs as root, a developer without root gets sudo.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: help install book book-student test lint lab clean distclean vendor chromium
+.PHONY: help install book book-student test lint lab clean distclean vendor chromium lab-student assignments
 
 help:
-	@sed -n '3,10p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '3,12p' Makefile | sed 's/^# \{0,1\}//'
 
 # ---------------------------------------------------------------- Python environment
 
@@ -191,7 +193,7 @@ $(GOLDEN_STAMP): $(INSTALL_STAMP) web/test/make_golden.py \
 js-test: $(GOLDEN_STAMP)
 	$(JS_TEST)
 
-test: $(INSTALL_STAMP) $(CHROMIUM) $(BOOK_STAMP) $(STUDENT_STAMP) $(GOLDEN_STAMP)
+test: $(INSTALL_STAMP) $(ASSIGN_STAMP) $(CHROMIUM) $(BOOK_STAMP) $(STUDENT_STAMP) $(GOLDEN_STAMP)
 	$(RUFF) check src tests
 	$(JS_TEST)
 	$(PY) -m pytest
@@ -235,6 +237,40 @@ lab: $(LAB_STAMP) $(BOOK_STAMP)
 	$(PY) -m impactlab.labcopy --book book --glue $(BUILD_DIR)/jupyter_execute --out $(LAB_DIR)
 	$(VENV)/bin/jupyter lab $(LAB_ALLOW_ROOT) --ServerApp.root_dir=$(LAB_DIR) $(LAB_ARGS) \
 		$(LAB_DIR)/$(LAB_PATH)
+
+# `make lab-student` opens the student edition's notebooks (the solution-free downloads
+# of book/_ext/notebooks.py, built with the student edition) in JupyterLab, never the
+# chapter sources: working copies in _build/lab-student/, refreshed only from a newer
+# download (cp -u), so a student's saved work is kept until its chapter changes.
+LAB_STUDENT_DIR  := $(BUILD_DIR)/lab-student
+LAB_STUDENT_PATH ?= model.ipynb
+
+lab-student: $(LAB_STAMP) $(STUDENT_STAMP)
+	mkdir -p $(LAB_STUDENT_DIR)
+	cp -u $(STUDENT_DIR)/_build/html/_notebooks/*.ipynb $(LAB_STUDENT_DIR)/
+	$(VENV)/bin/jupyter lab $(LAB_ALLOW_ROOT) --ServerApp.root_dir=$(LAB_STUDENT_DIR) \
+		$(LAB_ARGS) $(LAB_STUDENT_DIR)/$(LAB_STUDENT_PATH)
+
+# ---------------------------------------------------------------- assignments
+
+# `make assignments`: the compute exercises of every chapter as Otter-Grader assignments
+# (assignments/export.py), in _build/assignments/<chapter>/{student,autograder}/. Otter is
+# installed here and for the tests only (extra `assignments`, pinned in the constraints).
+# Grade without Docker: .venv/bin/otter run -a <autograder zip> <submission.ipynb>.
+ASSIGN_STAMP := $(VENV)/.impactlab-assignments.stamp
+ASSIGN_DIR   := $(BUILD_DIR)/assignments
+
+$(ASSIGN_STAMP): $(INSTALL_STAMP) pyproject.toml $(CONSTRAINTS)
+	$(PIP) install --disable-pip-version-check -c $(CONSTRAINTS) -e '.[book,test,assignments]'
+	touch $@
+
+$(ASSIGN_DIR)/.stamp: $(ASSIGN_STAMP) assignments/export.py $(SRC_INPUTS) \
+		$(wildcard book/*.md)
+	$(PY) assignments/export.py --out $(ASSIGN_DIR)
+	touch $@
+
+assignments: $(ASSIGN_DIR)/.stamp
+	@echo "Assignments: $(abspath $(ASSIGN_DIR))"
 
 # ---------------------------------------------------------------- cleaning
 

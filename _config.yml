@@ -77,6 +77,7 @@ sphinx:
     book_meta: book/_ext   # version, date, licence and citation in every page's footer
     live_explorers: book/_ext   # the live explorers' scripts, on their pages only
     exercise_tools: book/_ext   # exercise metadata, self-check boxes, explorer links, index
+    notebooks: book/_ext   # each chapter as an .ipynb download (student: no solutions)
   config:
     # Offline build: every script comes from the site itself, never from a CDN.
     # .vendor/site/ is filled by `make vendor` from the npm registry and copied to the
