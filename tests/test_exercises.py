@@ -295,6 +295,8 @@ def test_step_for_three_figures():
     e = _own_error(DT_CASE, "fd-improved", coarser, exact)
     assert e >= 5e-4
     assert val("ex-numerics-dt", "err_coarser") == pytest.approx(e / 5e-4, rel=1e-6)
+    assert val("ex-numerics-dt", "err_best") == pytest.approx(
+        _own_error(DT_CASE, "fd-improved", dt, exact) / 5e-4, rel=1e-6)
 
 
 def test_hermite_order():
@@ -364,6 +366,8 @@ def test_hic_limit_speeds():
     v2 = val("ex-injury-hic-limit", "v_item2")
     assert val("ex-injury-hic-limit", "g_item2") == pytest.approx(
         2 * p2.zeta * p2.Omega * 150.0 * v2 / 0.150 / G0, rel=1e-9)  # the initial jump
+    assert val("ex-injury-hic-limit", "p_item2") == pytest.approx(
+        1020 * 150.0 * v2 * hermite(p2).p0_min.value / 1e3, rel=1e-5)
 
 
 def test_hic36_partner():
