@@ -32,6 +32,9 @@ parts:
           - file: book/results_damping
           - file: book/results_helmet
       - file: book/injury_index
+        sections:
+          - file: book/injury_helmets
+          - file: book/injury_criteria
       - file: book/explore
       - file: book/limits
         sections:
