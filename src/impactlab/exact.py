@@ -206,6 +206,9 @@ class _Build:
     contact ends and for the pieces listed in ``keep_mp`` (a replay then stops
     after the last of them).
 
+    ``cross_from``: look for the end of contact only from this piece on (a replay
+    after a build that found it there, or found none).
+
     Work: at most ``max_pieces`` pieces; the build raises :class:`WorkLimitError`
     as soon as the pieces built so far, plus the current traversal's count for
     each traversal still to go up to ``t_work`` (moved 25 % further each time it
@@ -216,7 +219,8 @@ class _Build:
 
     def __init__(self, params: Params, J: int, N: int, dps: int, t_max: float, end: str,
                  stop: bool, replay: list | None = None, keep_float: bool = False,
-                 keep_mp=(), max_pieces: int | None = None, t_work: float | None = None):
+                 keep_mp=(), max_pieces: int | None = None, t_work: float | None = None,
+                 cross_from: int | None = None):
         self.J, self.N, self.dps, self.end = J, N, dps, end
         self.bits = int(dps * 3.3219280948873626) + 8
         self.cuts, self.t0, self.widths, self.ends = [], [], [], []
@@ -274,7 +278,7 @@ class _Build:
                         self.mp[p] = res
                     cut.append((off, w))
                     g_prev.append(res["g"])
-                    if self.t_cross is None:
+                    if self.t_cross is None and (cross_from is None or p >= cross_from):
                         self._check_end(p, res)
                         if self.t_cross is not None:
                             self.mp[p] = res
@@ -492,8 +496,10 @@ class ExactSolution:
                             max_pieces=self.max_pieces, t_work=t_work)
             except WorkLimitError as exc:
                 raise self._work_error(None, t_work, float(exc.args[0])) from None
+            # the end of contact was found by the first build: look for it from there
+            cross_from = len(lo.t0) if lo.t_cross is None else lo.t_cross[0]
             hi = _Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts,
-                        keep_float=True)
+                        keep_float=True, cross_from=cross_from)
             err = self._compare(lo, hi)
             if err <= _VERIFY_TOL or dps + 15 > DPS_RANGE[1]:
                 break
