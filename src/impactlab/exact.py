@@ -71,8 +71,11 @@ could not keep the contract. The estimate has two parts:
   counts too.
 
 Inside the slider box (0.05 <= mu <= 10, 1e-4 <= K <= 1, 0 <= zeta <= 2) the
-estimate stays below 2e-13 (``benchmarks/bench_limits.py``); the contract holds
-there and wherever the build does not refuse.
+largest estimate measured is 1.3e-13 (mu = 10, K = 1e-4, zeta = 2; the presets
+1e-14 to 1.1e-13): the contract holds there with a margin of about 8, and
+wherever else the build does not refuse. Where the 12 digits cannot be
+verified (the float64 error grows with the size of the coefficients relative to
+the quantity's scale, e.g. for extreme K) the solution is refused, not returned.
 
 Work and memory
 ---------------
