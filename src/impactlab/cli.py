@@ -159,6 +159,9 @@ def solve(args) -> dict:
         if not late:
             _check_at(args, sol.t_end, sol.contact_ended)
         else:
+            if t_last > 1e5:
+                raise UsageError(f"--at: t = {t_last:g} is past the longest continuation of "
+                                 f"the exact solution, t = 1e5")
             sol = solve_exact(p, end=args.end, t_max=max(t_last, sol.t_end), stop_at_end=False)
         values = sol.evaluate(args.at) if args.at else None
     else:
