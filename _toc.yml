@@ -10,6 +10,7 @@ parts:
     chapters:
       - file: book/model
         sections:
+          - file: book/model_dimensionless
           - file: book/model_parameters
       - file: book/rigid
         sections:
@@ -17,10 +18,12 @@ parts:
           - file: book/rigid_vs_exact
       - file: book/exact
         sections:
+          - file: book/exact_closed
           - file: book/exact_waves
           - file: book/exact_alternatives
       - file: book/numerics
         sections:
+          - file: book/numerics_updates
           - file: book/numerics_convergence
           - file: book/numerics_claim
   - caption: Results

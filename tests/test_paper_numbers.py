@@ -131,4 +131,6 @@ def test_markdown_has_a_row_and_a_link_per_number(rows):
     for line, r in zip(lines[2:], rows, strict=True):
         cells = [c.strip() for c in line.strip("|").split("|")]
         assert cells[4] in pn.STATUSES and cells[4] == r.status
-        assert cells[-1].startswith(("{ref}`", "{doc}`"))
+        assert cells[-1].startswith(("{ref}`", "{doc}`")) and cells[-1].endswith(">`")
+    notes = pn.notes_markdown(rows).splitlines()
+    assert len(notes) == 2 + sum(bool(r.note) for r in rows)

@@ -52,6 +52,8 @@ __all__ = [
     "last_grid_time_before",
     "status_counts",
     "to_markdown",
+    "notes_markdown",
+    "LINK_TEXT",
 ]
 
 #: The four possible statuses, in the order they are tested (after "agrees").
@@ -333,19 +335,37 @@ def status_counts(rows: list[PaperNumber]) -> dict[str, int]:
     return counts
 
 
+#: Short link texts for the places that explain the comparisons.
+LINK_TEXT = {"doc:model": "model", "doc:injury_index": "the table", "results-fig4": "Fig. 4",
+             "results-axis-labels": "time axes", "results-fig8b": "33.80"}
+
+
 def _link(target: str) -> str:
+    text = LINK_TEXT.get(target, "here")
     if target.startswith("doc:"):
-        return "{doc}`" + target[4:] + "`"
-    return "{ref}`" + target + "`"
+        return "{doc}`" + text + " <" + target[4:] + ">`"
+    return "{ref}`" + text + " <" + target + ">`"
+
+
+def _ours(r: PaperNumber) -> str:
+    return f"{r.ours:.{r.digits + 2 if r.digits < 4 else r.digits + 1}f}"
 
 
 def to_markdown(rows: list[PaperNumber]) -> str:
-    """A MyST Markdown table: where, quantity, paper, ours, status, note, explained in."""
-    head = ["where", "quantity", "paper", "ours", "status", "note", "explained in"]
+    """A MyST Markdown table: where, quantity, paper, ours, status, and where it is explained.
+
+    The notes (how each of the book's values was obtained) are in :func:`notes_markdown`.
+    """
+    head = ["where", "quantity", "paper", "ours", "status", "see"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        shown_digits = r.digits + 2 if r.digits < 4 else r.digits + 1
-        ours = f"{r.ours:.{shown_digits}f}"
-        lines.append("| " + " | ".join([r.where, r.quantity, r.printed, ours, r.status,
-                                        r.note or "", _link(r.explained)]) + " |")
+        lines.append("| " + " | ".join([r.where, r.quantity, r.printed, _ours(r), r.status,
+                                        _link(r.explained)]) + " |")
+    return "\n".join(lines)
+
+
+def notes_markdown(rows: list[PaperNumber]) -> str:
+    """A MyST Markdown table of the rows that carry a note: where, quantity, note."""
+    lines = ["| where | quantity | note |", "|---|---|---|"]
+    lines += [f"| {r.where} | {r.quantity} | {r.note} |" for r in rows if r.note]
     return "\n".join(lines)
