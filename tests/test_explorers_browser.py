@@ -163,6 +163,32 @@ def _compare(data: dict, suffix: str, mu: float, K: float, zeta: float) -> None:
         assert digits >= 12 or js == float(f"{js:.12g}"), f"{attr}{suffix}: {text} is rounded"
 
 
+@pytest.mark.parametrize("edition", list(EDITIONS))
+def test_scripts_only_on_pages_with_an_explorer(edition) -> None:
+    """book/_ext/live_explorers.py: uPlot, solver.js and explorers.js on the pages that
+    hold an explorer and on no other; their files are in the build; no widget manager
+    (the explorers' anywidget state is not embedded)."""
+    d = _html_dir(edition)
+    for name in ("solver.js", "explorers.js", "explorers.css"):
+        built = (d / "_impactlab" / name).read_bytes()
+        assert built == (ROOT / "web" / "src" / name).read_bytes(), name
+    with_explorer = []
+    for page in sorted(d.rglob("*.html")):
+        if any(part.startswith("_") for part in page.relative_to(d).parts):
+            continue
+        html = page.read_text(encoding="utf-8", errors="replace")
+        has = "data-impactlab-explorer=" in html
+        scripts = [s for s in ("_vendor/uplot/uPlot.iife.min.js", "_impactlab/solver.js",
+                               "_impactlab/explorers.js", "_impactlab/explorers.css")
+                   if s in html]
+        assert scripts == ([] if not has else scripts) and (not has or len(scripts) == 4), (
+            f"{page.relative_to(d)}: explorer {has}, scripts {scripts}")
+        if has:
+            with_explorer.append(page.relative_to(d).as_posix())
+            assert "widget-state+json" not in html and "embed-amd.js" not in html
+    assert PAGE in with_explorer
+
+
 @pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("edition", list(EDITIONS))
 def test_url_sets_the_explorers_and_numbers_match_python(edition, mode, base_urls,

@@ -51,8 +51,8 @@ def _copy_assets(app: Any) -> None:
         raise FileNotFoundError(f"live_explorers: {', '.join(missing)} missing in {src}")
     out = Path(app.builder.outdir) / OUT_SUBDIR
     out.mkdir(parents=True, exist_ok=True)
-    for name in WEB_JS + WEB_CSS:
-        shutil.copyfile(src / name, out / name)
+    for path in sorted(src.glob("*.js")) + sorted(src.glob("*.css")):
+        shutil.copyfile(path, out / path.name)
 
 
 def _strip_anywidget_state(app: Any, pagename: str) -> None:
