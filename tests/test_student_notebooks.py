@@ -23,11 +23,12 @@ STUDENT_HTML = ROOT / "_build" / "student" / "_build" / "html"
 
 #: every chapter page: the MyST sources of the toc (book/*.md)
 CHAPTERS = sorted(p.stem for p in BOOK.glob("*.md"))
-#: chapters whose code runs in a few seconds each, executed headless below (the slow ones,
-#: whole-grid sweeps and the convergence studies, are executed by the book build itself)
-FAST = ["model", "model_parameters", "rigid", "rigid_peak", "exact", "exact_waves",
-        "numerics", "results", "results_histories", "explore", "limits", "notation",
-        "intro", "paper_vs_book"]
+#: chapters whose code runs in seconds, executed headless below: about 100 s together on
+#: the shared 2-core machine (measured 05:20 UTC, under load); the slower ones (the exact
+#: solution's series, sweeps over the grid, convergence studies: 20-90 s each there) run
+#: the same code as the book build, which executes every chapter
+FAST = ["model", "model_parameters", "rigid", "rigid_peak", "exact_waves", "numerics",
+        "explore", "limits", "limits_estimates", "notation", "exercises", "references"]
 
 
 def _built(folder: Path, target: str) -> Path:
