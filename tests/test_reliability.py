@@ -126,7 +126,7 @@ def test_exact_long_contact_stops_at_the_work_limit():
     res = run_python(code)
     assert res.returncode == 1
     last = res.stderr.strip().splitlines()[-1]
-    assert last.startswith("impactlab.exact.WorkLimitError:"), res.stderr[-2000:]
+    assert last.startswith("impactlab.exact.") and "WorkLimitError: " in last, res.stderr[-2000:]
     assert "fd-hermite" in last
     with pytest.raises(ValueError, match="fd-hermite"):
         solve_exact(Params(mu=0.05, K=1e-4, zeta=2))

@@ -1,107 +1,11 @@
-r"""The exact solution, traversal by traversal, evaluated with mpmath.
+"""The exact solution object: build, verification, evaluation and extremes.
 
-The Laplace transform (see :mod:`impactlab.laplace` for the sympy derivation)
-gives, with :math:`q = e^{-s}` and :math:`\tanh(s/2) = (1-q)/(1+q)`,
-
-.. math::
-
-    A(s) = -\frac{V N(s)}{E_+(s)}\Big[1 + \sum_{n\ge1} (-1)^n q^n
-           \Big(\frac{E_-}{E_+}\Big)^{n-1}\frac{-4\mu s}{E_+}\Big],
-    \qquad E_\pm = s^2 + 2(\zeta\Omega \pm \mu)s + \Omega^2,\ N = 2\zeta\Omega s + \Omega^2,
-
-one rational term per traversal, switched on at :math:`t = n`. In the time
-domain the same expansion is the *traversal recursion* (characteristics at the
-contrecoup wall, MODEL.md): with :math:`g = u_t + P(0,t)` and :math:`g(t) = V`
-for :math:`t < 0`,
-
-.. math::
-
-    u_{tt} + 2(\zeta\Omega+\mu)u_t + \Omega^2 u = 2\mu\, g(t-1), \qquad
-    g(t) = 2u_t(t) - g(t-1),
-
-(eq. (9) with :math:`P(0,t) + P(0,t-1) = u_t(t) - u_t(t-1)`), and the field is
-:math:`P(x,t) = [g(t-x) - g(t-1+x)]/2`. On the n-th traversal the forcing is the
-previous traversal's :math:`g`, so each traversal is an entire function of the
-local time :math:`\tau = t - n`; the solution is continuous in :math:`u, u_t`
-at every :math:`t = n` and has a kink (a jump in a derivative) there.
-
-Evaluation
-----------
-The closed form of each traversal, a sum of polynomials times exponentials in
-the roots of :math:`E_+`, cancels catastrophically: tens of digits by 100
-traversals, and without bound near a double root of :math:`E_+`. Instead each
-traversal is represented by its Taylor series in local time, i.e. by the
-expansion of the traversal's Laplace-domain term in powers of :math:`1/s`
-(:math:`\mathcal{L}[f] = \sum_k f^{(k)}(0)/s^{k+1}`). The unit interval is cut
-into ``J`` pieces of length ``h`` with :math:`\rho h \le 2`, :math:`\rho` the
-largest root modulus of :math:`E_+`, so no piece's series cancels by more than
-a factor :math:`e^2`; the series on piece j of traversal n is forced by the
-series of ``g`` on piece j of traversal n-1, and its coefficients follow from the
-ODE by the exact recurrence
-
-.. math::
-
-    (k+2)(k+1)c_{k+2} = 2\mu G_k - 2(\zeta\Omega+\mu)(k+1)c_{k+1} - \Omega^2 c_k .
-
-Nothing here depends on the roots of :math:`E_+` being distinct, so a double
-root costs nothing.
-
-Accuracy contract
------------------
-Every quantity (u, u_t, u_tt, P(0,t), P(x,t)) is returned with at least 12
-correct significant digits relative to the largest magnitude that quantity
-reaches during the contact (up to ``t_end``), including parameters at or near a
-double root of :math:`E_+`, whatever the number of traversals, *whenever a
-solution is returned*: ``error_estimate`` is checked against
-:math:`10^{-12}` and a ``ValueError`` is raised instead of a solution that
-could not keep the contract. The estimate has two parts:
-
-* ``build_error``: the series are built in mpmath at a working precision
-  ``dps`` with truncation below :math:`10^{-dps}`, and then built again at
-  ``dps + 15`` digits with 10 more terms; the largest difference between the
-  two at the piece ends (relative to each quantity's scale). If it exceeds
-  :math:`10^{-14}` the precision is raised (at most to ``dps = 100``) and the
-  check repeated.
-* ``float_error``: the float64 evaluation. The coefficients kept come from the
-  more precise build, each rounded once (P0 = v - G is subtracted before
-  rounding); evaluating a piece's series by Horner's rule then errs by about
-  eps times the sum of its |coefficients|, which is largest for u_tt and
-  P(0,t) (up to about 1e-13 of scale for mu = 10 in the slider box). At the
-  piece ends, where the high-precision u, u_t, g are known, the measured error
-  counts too.
-
-Inside the slider box (0.05 <= mu <= 10, 1e-4 <= K <= 1, 0 <= zeta <= 2) the
-largest estimate measured is 1.3e-13 (mu = 10, K = 1e-4, zeta = 2; the presets
-1e-14 to 1.1e-13): the contract holds there with a margin of about 8, and
-wherever else the build does not refuse. Where the 12 digits cannot be
-verified (the float64 error grows with the size of the coefficients relative to
-the quantity's scale, e.g. for extreme K) the solution is refused, not returned.
-
-Work and memory
----------------
-Only what evaluation needs is kept: the float64 coefficients of every piece
-(u, u_t, g, P(0,t); u_tt from u_t), the pieces' end values for the comparison
-of the two builds (freed afterwards), and the high-precision series of the
-piece where the contact ends. While building, only the previous traversal's
-high-precision series of g (the forcing of the next traversal) is held. The
-high-precision series of any other piece (:meth:`ExactSolution.evaluate_mp`,
-:meth:`ExactSolution.P_mp`) is rebuilt on demand by replaying the build up to
-it. The number of pieces grows with the number of traversals and with mu (the
-arrival ringing, see :func:`impactlab.fd.hermite_mesh`); a build is limited
-to :data:`MAX_PIECES` pieces (about 10 s and 300 MB on the development
-machine) inside the slider box, :data:`MAX_PIECES_OUTSIDE` (about 2 s) outside
-it. The work is estimated before building (the rebound time from a
-coarse ``fd-improved`` solve, and the pieces per traversal) and checked while
-building; a case beyond the limit raises :class:`WorkLimitError` (a
-``ValueError``) at once, with the advice to use ``fd-hermite``. In the slider
-box that happens only for the longest contacts (for example mu = 0.05,
-K = 1e-4, zeta = 2, which rebounds at t = 32,760, past the time limit).
+See :mod:`impactlab.exact` for the method, the accuracy contract and the work limits.
 """
 
 from __future__ import annotations
 
 import math
-from array import array
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -109,23 +13,25 @@ import gmpy2
 import mpmath
 import numpy as np
 
-from .params import DEFAULT_T_MAX, Params, check_real, in_slider_box
+from ..params import DEFAULT_T_MAX, Params, check_real, in_slider_box
+from .series import (
+    MAX_PIECES,
+    MAX_PIECES_OUTSIDE,
+    RHO_H,
+    Build,
+    WorkLimitError,
+    horner,
+    largest_root_modulus,
+    mp_series,
+    n_terms,
+)
 
-__all__ = ["ExactSolution", "Extremum", "ContactNotEndedError", "WorkLimitError", "solve_exact",
-           "QUANTITIES", "MAX_PIECES", "MAX_PIECES_OUTSIDE", "DPS_RANGE"]
+__all__ = ["ExactSolution", "Extremum", "ContactNotEndedError", "solve_exact", "default_t_max",
+           "QUANTITIES", "DPS_RANGE", "FLOAT_FACTOR"]
 
 QUANTITIES = ("u", "v", "a", "P0", "g")
 _CONTRACT_DIGITS = 12
 _VERIFY_TOL = 1e-14
-_RHO_H = 2.0
-#: The work limit of the exact method: at most this many series pieces per build.
-#: A build costs about 0.2 ms and 6 kB per piece on the development machine
-#: (both builds, float64 coefficients kept), so the limit bounds a solve by about
-#: 10 s and 300 MB (``benchmarks/bench_limits.py``). Beyond it use ``fd-hermite``.
-MAX_PIECES = 40_000
-#: The work limit outside the slider box (:data:`impactlab.params.SLIDER_BOX`):
-#: about 2 s, so that any accepted parameters solve or fail within 2 s.
-MAX_PIECES_OUTSIDE = 5_000
 #: Supported working precisions (decimal digits).
 DPS_RANGE = (15, 100)
 #: Factor of eps * sum|c_k| in the float64 evaluation error estimate.
@@ -144,24 +50,6 @@ class Extremum:
     value: float
 
 
-def _rho(params: Params) -> float:
-    """Largest modulus of a root of E+(s) = s^2 + 2(zeta Omega + mu) s + Omega^2."""
-    beta, om2 = params.beta, params.Omega2
-    disc = beta * beta - om2
-    if disc <= 0:
-        return math.sqrt(om2)
-    return beta + math.sqrt(disc)
-
-
-def _n_terms(rho_h: float, dps: int) -> int:
-    """Smallest N with (rho h)^N / N! below 10^-(dps+2), plus a margin."""
-    x = max(rho_h, 1e-3)
-    log_tol = -(dps + 2) * math.log(10.0)
-    n = 1
-    while n * math.log(x) - math.lgamma(n + 1) > log_tol:
-        n += 1
-    return n + 6
-
 
 def default_t_max(params: Params) -> float:
     """The default time limit, :data:`impactlab.DEFAULT_T_MAX` for every parameter set
@@ -170,248 +58,6 @@ def default_t_max(params: Params) -> float:
         raise ValueError(f"params must be an impactlab.Params, got {type(params).__name__}")
     return DEFAULT_T_MAX
 
-
-def _halves(c: list) -> tuple[list, list]:
-    """Series of p(w/2) and p(1/2 + w/2) for p(z) = sum c_k z^k (a Taylor shift)."""
-    n = len(c)
-    left = [c[k] / 2**k for k in range(n)]
-    e = list(c)
-    for i in range(n - 1):
-        for k in range(n - 2, i - 1, -1):
-            e[k] = e[k] + e[k + 1] / 2
-    right = [e[k] / 2**k for k in range(n)]
-    return left, right
-
-
-class WorkLimitError(ValueError):
-    """The exact method would need more series pieces than :data:`MAX_PIECES`."""
-
-
-class _Build:
-    """One high-precision build of the piecewise Taylor series.
-
-    Traversal n is cut into pieces; a piece whose series would need more than
-    ``N`` terms, or would cancel (sum of |terms| of u_t or g above 4 V), is
-    halved, and the finer cut is kept for every later traversal (the fast
-    oscillation just after each t = n grows with n). The forcing of a halved
-    piece is the previous traversal's series of g re-expanded on the half.
-    With ``replay`` (the cuts of an earlier build) the same cut is used and no
-    piece is halved. The recurrence runs in gmpy2 (MPFR) numbers, the
-    arithmetic mpmath itself uses underneath, at ``dps`` decimal digits.
-
-    Memory: only the previous traversal's series of g (the forcing of the next)
-    is held in high precision while building. Each piece keeps its end values
-    (u, v, g) in high precision (for the comparison of two builds) and, with
-    ``keep_float``, the float64 series (in z = (t - t0)/w on [0, 1]) of u,
-    v = u_t, g and P0 = v - G (G = g(t - 1) the forcing, subtracted before
-    rounding); a = dv/dt follows.
-    The high-precision series of a piece is kept only for the piece where the
-    contact ends and for the pieces listed in ``keep_mp`` (a replay then stops
-    after the last of them).
-
-    ``cross_from``: look for the end of contact only from this piece on (a replay
-    after a build that found it there, or found none).
-
-    Work: at most ``max_pieces`` pieces; the build raises :class:`WorkLimitError`
-    as soon as the pieces built so far, plus the current traversal's count for
-    each traversal still to go up to ``t_work`` (moved 25 % further each time it
-    is passed without an end, up to ``t_max``), exceed it.
-    """
-
-    MAX_HALVINGS = 30
-
-    def __init__(self, params: Params, J: int, N: int, dps: int, t_max: float, end: str,
-                 stop: bool, replay: list | None = None, keep_float: bool = False,
-                 keep_mp=(), max_pieces: int | None = None, t_work: float | None = None,
-                 cross_from: int | None = None):
-        self.J, self.N, self.dps, self.end = J, N, dps, end
-        self.bits = int(dps * 3.3219280948873626) + 8
-        self.cuts, self.t0, self.widths, self.ends = [], [], [], []
-        self.rows = {q: array("d") for q in ("u", "v", "g", "P0")} if keep_float else None
-        self.mp = {}
-        keep_mp = set(keep_mp)
-        last_mp = max(keep_mp) if keep_mp else None
-        self.t_cross = None
-        with gmpy2.context(precision=self.bits):
-            mpfr = gmpy2.mpfr
-            mu, V = mpfr(params.mu), mpfr(params.V)
-            om2 = mpfr(params.K) * mu
-            zom = mpfr(params.zeta) * gmpy2.sqrt(om2)
-            self._consts = (mu, zom + mu, om2, V)
-            self.wall = (float(om2), float(2 * zom))
-            self._fac = {}
-            self.tol = mpfr(10) ** (-dps)
-            H = 1.0 / J
-            cut = [(j * H, H) for j in range(J)]
-            g_prev = [[V] + [mpfr(0)] * (N - 1) for _ in cut]
-            u0, v0 = mpfr(0), V
-            n_max = int(math.ceil(t_max)) if replay is None else len(replay)
-            n_work = n_max if t_work is None else min(n_max, int(math.ceil(t_work)))
-            for n in range(n_max):
-                work = list(zip(cut, g_prev, strict=True))[::-1]
-                target = None if replay is None else replay[n][::-1]
-                cut, g_prev = [], []
-                while work and (target is None or target):
-                    (off, w), G = work.pop()
-                    if target is not None and w != target[-1][1]:
-                        res = None
-                    else:
-                        res = self._piece(w, G, u0, v0, check=target is None)
-                    if res is None:
-                        if w < H / 2**self.MAX_HALVINGS:
-                            raise ValueError("exact series did not converge (a piece was "
-                                             "halved 30 times); use the fd-hermite method")
-                        gl, gr = _halves(G)
-                        work += [((off + w / 2, w / 2), gr), ((off, w / 2), gl)]
-                        continue
-                    if target is not None:
-                        target.pop()
-                    p = len(self.t0)
-                    u0, v0 = gmpy2.fsum(res["u"]), gmpy2.fsum(res["v"])
-                    self.t0.append(n + off)
-                    self.widths.append(w)
-                    self.ends.append((u0, v0, gmpy2.fsum(res["g"])))
-                    if keep_float:
-                        for q in ("u", "v", "g"):
-                            self.rows[q].extend(map(float, res[q]))
-                        # P0 = v - G: subtracted in high precision, then rounded
-                        self.rows["P0"].extend(float(x - y)
-                                               for x, y in zip(res["v"], G, strict=True))
-                    if p in keep_mp:
-                        self.mp[p] = res
-                    cut.append((off, w))
-                    g_prev.append(res["g"])
-                    if self.t_cross is None and (cross_from is None or p >= cross_from):
-                        self._check_end(p, res)
-                        if self.t_cross is not None:
-                            self.mp[p] = res
-                            if stop and replay is None:
-                                self.cuts.append(cut)
-                                return
-                    if last_mp is not None and p >= last_mp:
-                        return
-                    if max_pieces is not None and len(self.t0) > max_pieces:
-                        raise WorkLimitError(n + off)
-                self.cuts.append(cut)
-                if max_pieces is not None:
-                    if n + 1 >= n_work:  # past the estimated end: look further ahead
-                        n_work = min(n_max, int(1.25 * n_work) + 5)
-                    if len(self.t0) + len(cut) * (n_work - n - 1) > max_pieces:
-                        raise WorkLimitError(n + 1)
-
-    def _factors(self, w):
-        f = self._fac.get(w)
-        if f is None:
-            mu, beta, om2, _ = self._consts
-            h = gmpy2.mpfr(w)
-            den = [gmpy2.mpfr((k + 2) * (k + 1)) for k in range(self.N - 2)]
-            f = (
-                h,
-                [2 * mu * h * h / d for d in den],
-                [2 * beta * h * (k + 1) / d for k, d in enumerate(den)],
-                [om2 * h * h / d for d in den],
-                [gmpy2.mpfr(k + 1) / h for k in range(self.N)],
-            )
-            self._fac[w] = f
-        return f
-
-    def _piece(self, w, G, u0, v0, check=True):
-        """Series of one piece of width w forced by G from the state (u0, v0), or None
-        if the piece must be halved. Scaled recurrence for C_k = c_k w^k (module doc)."""
-        N = self.N
-        h, f_g, f_1, f_0, kh = self._factors(w)
-        V = self._consts[3]
-        C = [u0, v0 * h] + [u0] * (N - 2)
-        for k in range(N - 2):
-            C[k + 2] = f_g[k] * G[k] - f_1[k] * C[k + 1] - f_0[k] * C[k]
-        D = [kh[k] * C[k + 1] for k in range(N - 1)]
-        D.append(D[0] * 0)
-        g = [2 * d - gk for d, gk in zip(D, G, strict=True)]
-        if check:
-            tol = self.tol
-            if (abs(g[-1]) + abs(g[-2]) + abs(g[-3]) > tol * V
-                    or abs(C[-1]) + abs(C[-2]) > tol * (abs(u0) + V)
-                    or gmpy2.fsum(map(abs, g)) > 4 * V or gmpy2.fsum(map(abs, D)) > 4 * V):
-                return None
-        return {"u": C, "v": D, "g": g, "G": G}
-
-    def _check_end(self, p, piece):
-        """Look for the end of contact (first sign change of u, or of the wall force)
-        inside piece p. A piece whose end function f has f(0) > sum_k>=1 |f_k| cannot
-        reach zero; otherwise the real roots of its series on (0, 1] are examined."""
-        cu = np.array([float(c) for c in piece["u"]])
-        if self.end == "wall_force":
-            cv = np.array([float(c) for c in piece["v"]])
-            f = self.wall[0] * cu + self.wall[1] * cv
-        else:
-            f = cu
-        if f[0] > np.sum(np.abs(f[1:])):
-            return
-        # drop the high-order coefficients too small to matter on [0, 1] (they would
-        # only put overflowing roots far outside it into the companion matrix)
-        nz = np.nonzero(np.abs(f) > 1e-30 * np.max(np.abs(f)))[0]
-        roots = []
-        if nz.size > 1:
-            with np.errstate(all="ignore"):
-                try:
-                    roots = np.polynomial.polynomial.polyroots(f[: nz[-1] + 1])
-                except np.linalg.LinAlgError:  # fall back to the sample points alone
-                    roots = np.linspace(0.0, 1.0, 257)[1:]
-        zs = sorted(float(r.real) for r in np.atleast_1d(roots)
-                    if np.isfinite(r) and abs(r.imag) < 1e-8 and 1e-12 < r.real <= 1.0 + 1e-12)
-        zs.append(1.0)
-        prev = 1e-12 if p == 0 else 0.0
-        for z in zs:
-            z = min(z, 1.0)
-            for zz in (z - 1e-9, z, min(z + 1e-9, 1.0)):
-                if zz > prev and np.polynomial.polynomial.polyval(zz, f) <= 0:
-                    lo = prev
-                    if np.polynomial.polynomial.polyval(lo, f) > 0:
-                        self.t_cross = (p, lo, zz)
-                        return
-            prev = z
-
-    @cached_property
-    def coef(self) -> dict:
-        """float64 coefficient arrays (pieces x terms) of u, v, a, P0 and g."""
-        c = {q: np.frombuffer(rows, dtype=float).reshape(-1, self.N).copy()
-             for q, rows in self.rows.items()}
-        self.rows = None  # the lists are no longer needed
-        w = np.asarray(self.widths)[:, None]
-        k = np.arange(1, self.N)
-        a = np.zeros_like(c["v"])
-        a[:, :-1] = c["v"][:, 1:] * k / w
-        return {"u": c["u"], "v": c["v"], "a": a, "P0": c["P0"], "g": c["g"]}
-
-
-def _mp_series(pc: dict, width: float, bits: int, q: str) -> list:
-    """A piece's series of q (u, v, a, P0, g; 'd'+q for the z-derivative) as mpf,
-    from its high-precision series ``pc`` (a :class:`_Build` piece)."""
-    with gmpy2.context(precision=bits):
-        deriv = q.startswith("d")
-        q = q[1:] if deriv else q
-        if q == "a":
-            w = gmpy2.mpfr(width)
-            c = [(k + 1) * x / w for k, x in enumerate(pc["v"][1:])]
-        elif q == "P0":
-            c = [x - y for x, y in zip(pc["v"], pc["G"], strict=True)]
-        else:
-            c = pc[q]
-        if deriv:
-            c = [(k + 1) * x for k, x in enumerate(c[1:])]
-        return [_to_mp(x) for x in c]
-
-
-def _horner(c, idx, z):
-    acc = c[idx, -1].copy()
-    for k in range(c.shape[1] - 2, -1, -1):
-        acc = acc * z + c[idx, k]
-    return acc
-
-
-def _to_mp(x) -> mpmath.mpf:
-    man, exp = x.as_mantissa_exp()
-    return mpmath.mpf((int(man), int(exp)))
 
 
 class ExactSolution:
@@ -457,7 +103,7 @@ class ExactSolution:
 
     def __init__(self, params: Params, *, t_max=None, end="rebound", stop_at_end=True, dps=None):
         if isinstance(params, str):
-            from .presets import preset
+            from ..presets import preset
 
             params = preset(params)
         if not isinstance(params, Params):
@@ -480,11 +126,11 @@ class ExactSolution:
                 raise ValueError(f"dps must be {allowed}, got {dps!r}")
             dps = int(x)
         self.params, self.end, self.t_max = params, end, t_max
-        rho = _rho(params)
-        J = max(1, math.ceil(rho / _RHO_H))
+        rho = largest_root_modulus(params)
+        J = max(1, math.ceil(rho / RHO_H))
         t_work = t_max
         if stop_at_end:
-            from .fd.solve import estimate_end
+            from ..fd.solve import estimate_end
 
             t_est = estimate_end(params, t_max)
             if t_est is not None:
@@ -493,15 +139,15 @@ class ExactSolution:
         if J * math.ceil(t_work) > self.max_pieces:
             raise self._work_error(J * math.ceil(t_work), t_work, None)
         while True:
-            N = _n_terms(rho / J, dps)
+            N = n_terms(rho / J, dps)
             try:
-                lo = _Build(params, J, N, dps, t_max, end, stop_at_end,
+                lo = Build(params, J, N, dps, t_max, end, stop_at_end,
                             max_pieces=self.max_pieces, t_work=t_work)
             except WorkLimitError as exc:
                 raise self._work_error(None, t_work, float(exc.args[0])) from None
             # the end of contact was found by the first build: look for it from there
             cross_from = len(lo.t0) if lo.t_cross is None else lo.t_cross[0]
-            hi = _Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts,
+            hi = Build(params, J, N + 10, dps + 15, t_max, end, stop_at_end, replay=lo.cuts,
                         keep_float=True, cross_from=cross_from)
             err = self._compare(lo, hi)
             if err <= _VERIFY_TOL or dps + 15 > DPS_RANGE[1]:
@@ -547,7 +193,7 @@ class ExactSolution:
         )
 
     @staticmethod
-    def _compare(lo: _Build, hi: _Build) -> float:
+    def _compare(lo: Build, hi: Build) -> float:
         """Largest difference of u, v and g at the piece ends between two builds on
         the same cut, relative to each quantity's largest magnitude there."""
         if len(lo.ends) != len(hi.ends):
@@ -584,7 +230,7 @@ class ExactSolution:
                 i = ("u", "v", "g").index(q)
                 exact_end = np.array([float(e[i]) for e in ends[:last]])
                 scale = max(scale, np.max(np.abs(exact_end)))
-                measured = np.max(np.abs(_horner(c, np.arange(last), np.ones(last)) - exact_end))
+                measured = np.max(np.abs(horner(c, np.arange(last), np.ones(last)) - exact_end))
                 err = max(err, measured / scale)
             if scale > 0:
                 err = max(err, FLOAT_FACTOR * eps * float(np.max(np.sum(np.abs(c), axis=1)))
@@ -592,7 +238,7 @@ class ExactSolution:
         self._build.ends = None  # not needed any more
         return float(err)
 
-    def _finish(self, b: _Build, stop_at_end: bool):
+    def _finish(self, b: Build, stop_at_end: bool):
         self._t0 = np.array(b.t0)
         self._w = np.array(b.widths)
         self._coef = b.coef
@@ -618,7 +264,7 @@ class ExactSolution:
         want = [p for p in pieces if p not in self._build.mp and p not in self._mp_cache]
         if want:
             params, J, N, dps, t_max, end, stop, cuts = self._replay
-            b = _Build(params, J, N, dps, t_max, end, stop, replay=cuts, keep_mp=want)
+            b = Build(params, J, N, dps, t_max, end, stop, replay=cuts, keep_mp=want)
             if len(self._mp_cache) > 64:
                 self._mp_cache.clear()
             self._mp_cache.update(b.mp)
@@ -630,14 +276,14 @@ class ExactSolution:
         bits, w = self._build.bits, float(self._w[p])
         if q == "wall":
             om2, wc = (mpmath.mpf(x) for x in self._build.wall)
-            cu = _mp_series(pc, w, bits, "u")[::-1]
-            cv = _mp_series(pc, w, bits, "v")[::-1]
+            cu = mp_series(pc, w, bits, "u")[::-1]
+            cv = mp_series(pc, w, bits, "v")[::-1]
 
             def f(z):
                 return om2 * mpmath.polyval(cu, z) + wc * mpmath.polyval(cv, z)
 
             return f
-        c = _mp_series(pc, w, bits, q)[::-1]
+        c = mp_series(pc, w, bits, q)[::-1]
 
         def f(z):
             return mpmath.polyval(c, z)
@@ -660,7 +306,7 @@ class ExactSolution:
         return t, idx, z
 
     def _eval(self, q, idx, z):
-        return _horner(self._coef[q], idx, z)
+        return horner(self._coef[q], idx, z)
 
     def _quantity(self, q, t):
         t_arr, idx, z = self._locate(t)
@@ -768,13 +414,13 @@ class ExactSolution:
         t = np.asarray(t, dtype=float)
         if quantity != "g":
             _, idx, z = self._locate(t)
-            out = _horner(self._dcoef[quantity], idx, z)
+            out = horner(self._dcoef[quantity], idx, z)
         else:
             out = np.zeros(t.shape)
             pos = t >= 0
             if np.any(pos):
                 _, idx, z = self._locate(t[pos])
-                out[pos] = _horner(self._dcoef["g"], idx, z)
+                out[pos] = horner(self._dcoef["g"], idx, z)
         return float(out) if np.ndim(t) == 0 else out
 
     def critical_points(self, quantity, t_lo=0.0, t_hi=None):
@@ -807,7 +453,7 @@ class ExactSolution:
         f_lo = dvals[rows, cols]
         for _ in range(52):
             mid = 0.5 * (lo + hi)
-            f_mid = _horner(dc, rows, mid)
+            f_mid = horner(dc, rows, mid)
             same = np.sign(f_mid) == np.sign(f_lo)
             lo, f_lo = np.where(same, mid, lo), np.where(same, f_mid, f_lo)
             hi = np.where(same, hi, mid)
