@@ -36,6 +36,7 @@ parts:
           - file: book/results_helmet
       - file: book/injury_index
         sections:
+          - file: book/injury_sweeps
           - file: book/injury_helmets
           - file: book/injury_criteria
       - file: book/explore
