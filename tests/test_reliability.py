@@ -286,7 +286,7 @@ def test_cli_help_has_no_rst_markup():
     for argv in (["--help"], ["solve", "--help"], ["presets", "--help"]):
         res = run_cli(*argv)
         assert res.returncode == 0
-        assert "``" not in res.stdout, argv
+        assert "`" not in res.stdout, argv
 
 
 # ---------------------------------------------------------------------------
