@@ -124,6 +124,9 @@ def test_student_edition_has_no_solution_text(student_text, instructor_text):
 def test_student_edition_still_has_the_exercises(student_text):
     for path in sorted((ROOT / "book").glob("*.md")):
         for label, body in EXERCISE.findall(path.read_text()):
+            # the statement itself: not the metadata, self-check or hint blocks
+            body = re.sub(r"```\{(exercise-meta|selfcheck)\}.*?```|:::\{admonition\}.*?\n:::",
+                          "", body, flags=re.S)
             pieces = re.split(r"\$[^$]*\$|\*|`|\(|\)|\{[^}]*\}", body)
             words = _norm(max(pieces, key=len)).strip()[:40]
             page = STUDENT / "book" / f"{path.stem}.html"

@@ -237,7 +237,7 @@ def test_slope_jumps():
 
 
 def test_traversals():
-    soft, stiff = (hermite(Params(mu=0.5, K=K, zeta=0.1)) for K in (0.01, 0.1))
+    soft, stiff = (hermite(Params(mu=0.5, K=K, zeta=0.1)) for K in (0.03, 0.3))
     assert val("ex-exact-explore-traversals", "t_stiff") == pytest.approx(stiff.t_contact,
                                                                           abs=1e-5)
     assert val("ex-exact-explore-traversals", "n_soft") == soft.t_contact // 2

@@ -16,6 +16,7 @@ Needs ``make book`` and ``make book-student``.
 from __future__ import annotations
 
 import html
+import math
 import re
 from pathlib import Path
 
@@ -27,6 +28,12 @@ ROOT = Path(__file__).resolve().parents[1]
 INSTRUCTOR = ROOT / "_build" / "html"
 STUDENT = ROOT / "_build" / "student" / "_build" / "html"
 TEXT_SUFFIXES = {".html", ".js", ".txt", ".json", ".ipynb", ".md", ".py", ".csv", ".tex"}
+#: third-party assets (the theme's icon paths, MathJax, ...): not the book's content
+THIRD_PARTY = {"_static", "_vendor"}
+#: a number written with this many more digits than the answer is machine output
+#: (a CSV column, a full-precision repr): it gives the answer away only if it is the same
+#: value to MACHINE_RTOL, not merely one that rounds to it
+EXTRA_DIGITS, MACHINE_RTOL = 3, 1e-6
 NUMBER = re.compile(r"(?<![\w.])[-\u2212]?(?:\d+\.\d+|\d+)(?:[eE][-+\u2212]?\d+)?(?![\w.]?\d)")
 
 
@@ -62,7 +69,7 @@ def student_numbers() -> dict[str, set[str]]:
     _require(STUDENT, "book-student")
     found: dict[str, set[str]] = {}
     for p in STUDENT.rglob("*"):
-        if not p.is_file() or p.suffix not in TEXT_SUFFIXES or "_vendor" in p.parts:
+        if not p.is_file() or p.suffix not in TEXT_SUFFIXES or THIRD_PARTY & set(p.parts):
             continue
         rel = str(p.relative_to(STUDENT))
         for tok in NUMBER.findall(_text(p)):
@@ -73,6 +80,8 @@ def student_numbers() -> dict[str, set[str]]:
 def _solution_numbers(label: str, chapter: str) -> set[str]:
     """Numbers in the solution of ``label`` as the instructor edition renders it."""
     page = INSTRUCTOR / "book" / f"{chapter}.html"
+    if not page.exists():
+        pytest.fail(f"{page} is not built: run `make book` first")
     raw = page.read_text(errors="replace")
     m = re.search(r'Solution to<a class="reference internal" href="#' + re.escape(label) + '"',
                   raw)
@@ -106,22 +115,23 @@ def _targets():
             if ans.option or isinstance(ans.value, str):
                 continue
             s = ans.shown.lstrip("-")
-            shown[s] = (ans.fmt, f"{name} = {ans.shown}")
+            shown[s] = (ans.fmt, f"{name} = {ans.shown}", abs(ans.value))
         for tok in _solution_numbers(ex.label, ex.chapter):
-            shown.setdefault(tok, (_fmt_of(tok), f"solution text {tok}"))
-        for s, (fmt, what) in shown.items():
+            shown.setdefault(tok, (_fmt_of(tok), f"solution text {tok}", None))
+        for s, (fmt, what, value) in shown.items():
             if _sig(s) >= 3 and s not in given:
-                out.append((ex.label, s, fmt, what))
+                out.append((ex.label, s, fmt, what, value))
     return out
 
 
-def _matches(token: str, target: str, fmt: str) -> bool:
-    if _sig(token) < _sig(target):
+def _matches(token: str, target: str, fmt: str, value: float | None) -> bool:
+    """Does ``token`` give away ``target`` (shown with ``fmt``; ``value`` unrounded)?"""
+    n, m = _sig(token), _sig(target)
+    if n < m:
         return False
-    try:
-        return format(float(token), fmt.replace("g", "g")) == target
-    except ValueError:
-        return False
+    if n > m + EXTRA_DIGITS:
+        return value is not None and math.isclose(float(token), value, rel_tol=MACHINE_RTOL)
+    return format(float(token), fmt) == target
 
 
 def test_there_are_answers_to_look_for():
@@ -132,8 +142,8 @@ def test_there_are_answers_to_look_for():
 
 def test_no_answer_appears_in_the_student_edition(student_numbers):
     by_fmt: dict[str, dict[str, list]] = {}
-    for label, s, fmt, what in _targets():
-        by_fmt.setdefault(fmt, {}).setdefault(s, []).append((label, what))
+    for label, s, fmt, what, value in _targets():
+        by_fmt.setdefault(fmt, {}).setdefault(s, []).append((label, what, value))
     hits = []
     for tok, files in student_numbers.items():
         for fmt, wanted in by_fmt.items():
@@ -141,7 +151,21 @@ def test_no_answer_appears_in_the_student_edition(student_numbers):
                 f = format(float(tok), fmt)
             except ValueError:
                 continue
-            if f in wanted and _matches(tok, f, fmt):
-                for label, what in wanted[f]:
+            if f not in wanted:
+                continue
+            for label, what, value in wanted[f]:
+                if _matches(tok, f, fmt, value):
                     hits.append(f"{label}: {what} given away by {tok!r} in {sorted(files)[:4]}")
     assert not hits, "\n".join(sorted(hits))
+
+
+def test_hints_stay_folded_in_the_student_edition():
+    _require(STUDENT, "book-student")
+    per_page: dict[str, int] = {}
+    for ex in exercises(ROOT / "book"):
+        per_page[ex.chapter] = per_page.get(ex.chapter, 0) + len(ex.hints)
+    for chapter, n in per_page.items():
+        raw = (STUDENT / "book" / f"{chapter}.html").read_text()
+        folded = re.findall(r'<div class="(?:[^"]* )?dropdown(?: [^"]*)?">\s*'
+                            r'<p class="admonition-title">Hint \d', raw)
+        assert len(folded) == n, f"{chapter}: {len(folded)} folded hints, {n} in the source"

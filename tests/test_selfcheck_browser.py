@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 from impactlab_instructor import answers
 from impactlab_instructor.catalogue import exercises
@@ -69,7 +70,8 @@ def _check_page(page, chapter):
             assert _verdict(page, box, ans.value + "9")[1], (label, name)
             continue
         tol_text = box.locator(".il-selfcheck-tol").inner_text()
-        assert f"±{ans.tol:g}" in tol_text, tol_text
+        tol = np.format_float_positional(ans.tol, precision=10, unique=True, trim="-")
+        assert f"within ±{tol} of the answer" in tol_text, tol_text
         for f in (0, 0.9, -0.9):
             assert _verdict(page, box, repr(ans.value + f * ans.tol))[0], (label, name, f)
         for f in (1.3, -1.3):  # just outside: the check's edge is within 1.25 tolerances

@@ -27,6 +27,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from docutils import nodes
 from docutils.parsers.rst import directives
 from sphinx.util.docutils import SphinxDirective
@@ -95,6 +96,11 @@ def _title_from_source(directive, label):
 ExerciseMeta._title = lambda self, label: _title_from_source(self, label)
 
 
+def _num(x: float) -> str:
+    """A tolerance as a plain decimal (0.00005, not 5e-05)."""
+    return np.format_float_positional(x, precision=10, unique=True, trim="-")
+
+
 class SelfCheck(SphinxDirective):
     required_arguments = 2
     option_spec = {"prompt": directives.unchanged}
@@ -111,9 +117,9 @@ class SelfCheck(SphinxDirective):
                  f'data-hashes="{" ".join(data.hashes)}"')
         if data.kind == "number":
             attrs += f' data-grid="{data.grid!r}"'
-            tol = (f"Right if within ±{data.tol:g} of the answer. (The check rounds to steps "
-                   f"of {data.tol / 4:g}, so a value up to ±{1.25 * data.tol:g} away may "
-                   "also pass.)")
+            tol = (f"Right if within ±{_num(data.tol)} of the answer. (The check rounds to "
+                   f"steps of {_num(data.tol / 4)}, so a value up to ±{_num(1.25 * data.tol)} "
+                   "away may also pass.)")
         else:
             tol = "A short answer: case and spaces do not matter."
         prompt = self.options.get("prompt", "Your answer:")

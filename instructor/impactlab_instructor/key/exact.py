@@ -81,19 +81,19 @@ def kinks() -> dict:
 
 
 # ex-exact-explore-traversals: the comparison of two stiffnesses
-TRAVERSALS = (Params(mu=0.5, K=0.01, zeta=0.1), Params(mu=0.5, K=0.1, zeta=0.1))
+TRAVERSALS = (Params(mu=0.5, K=0.03, zeta=0.1), Params(mu=0.5, K=0.3, zeta=0.1))
 
 
 @exercise("ex-exact-explore-traversals")
 def traversals() -> dict:
     soft, stiff = (solve_exact(p) for p in TRAVERSALS)
     return {
-        "t_soft": Answer(soft.t_contact, r"contact duration, $K = 0.01$", fmt=".2f"),
-        "t_stiff": Answer(stiff.t_contact, r"contact duration, $K = 0.1$", tol=0.05,
+        "t_soft": Answer(soft.t_contact, r"contact duration, $K = 0.03$", fmt=".2f"),
+        "t_stiff": Answer(stiff.t_contact, r"contact duration, $K = 0.3$", tol=0.05,
                           fmt=".2f"),
         "n_soft": Answer(float(int(soft.t_contact // 2)),
-                         r"complete round trips (2 time units), $K = 0.01$", tol=0.4,
+                         r"complete round trips (2 time units), $K = 0.03$", tol=0.4,
                          fmt=".0f"),
         "n_stiff": Answer(float(int(stiff.t_contact // 2)),
-                          r"complete round trips (2 time units), $K = 0.1$", fmt=".0f"),
+                          r"complete round trips (2 time units), $K = 0.3$", fmt=".0f"),
     }

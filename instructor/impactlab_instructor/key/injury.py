@@ -105,11 +105,10 @@ def hic36_partner() -> dict:
     head = Params(mu=0.5, K=0.01, zeta=0.5)
     partner = criteria.equal_criterion_partner(PRESETS["table2"], head, "K", (0.01, 0.05),
                                                scales, "hic36")
-    rec = criteria.impact_criteria(solve_exact(partner), scales)
+    rec = criteria.impact_criteria(solve_exact(partner), scales)  # its HIC36 is item 2's
     item2 = criteria.impact_criteria(solve_exact(PRESETS["table2"]), scales)
     return {
-        "K": Answer(partner.K, "$K$ of the partner", tol=2e-4, fmt=".4f"),
-        "hic36": Answer(rec["hic36"].value, "its HIC36 (= item 2's)", fmt=".1f"),
+        "K": Answer(partner.K, "$K$ of the partner", tol=2e-4, fmt=".5f"),
         "ratio36": Answer(rec["p0_min_kPa"] / item2["p0_min_kPa"],
                           "its contrecoup tension over item 2's", tol=0.01, fmt=".3f"),
     }

@@ -58,7 +58,7 @@ def explorer_cavitation() -> dict:
     c = 150.0
     V = -physical.P_ATM / (RHO * c * c * pv)
     return {
-        "V": Answer(V, r"$V$ at which the readout reaches $-101.3$ kPa", tol=0.002, fmt=".4f"),
+        "V": Answer(V, r"$V$ at which the readout reaches $-101.3$ kPa", tol=0.002, fmt=".5f"),
         "v0": Answer(V * c, "the impact speed (m/s)", fmt=".2f"),
     }
 

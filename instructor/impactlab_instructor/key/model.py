@@ -61,7 +61,7 @@ def explore_mu() -> dict:
     return {
         "accel": Answer(abs(hi.accel_peak.value), r"peak $|A/V|$ at $\mu = 2$", fmt=".4f"),
         "p0": Answer(hi.p0_min.value, r"most negative $P(0,t)/V$ at $\mu = 2$", tol=0.0005,
-                     fmt=".4f"),
+                     fmt=".5f"),
         "accel_ratio": Answer(abs(hi.accel_peak.value / lo.accel_peak.value),
                               r"peak acceleration, $\mu = 2$ over $\mu = 0.5$", tol=0.02,
                               fmt=".3f"),
