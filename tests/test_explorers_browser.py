@@ -45,6 +45,7 @@ MODES = ("http", "file")
 EXPLORER_HASH = {"mu": 0.2, "K": 0.002, "zeta": 1.5, "V": 0.03}
 COMPARISON_HASH = {"mu1": 0.2, "K1": 0.002, "zeta1": 1.5, "mu2": 5.0, "K2": 0.001,
                    "zeta2": 0.05}
+FIELD_HASH = {"fmu": 0.5, "fK": 0.1, "fzeta": 0.5}  # fig8a, the stiff contact
 READOUTS = {  # data-* attribute -> key of FDSolution.summary()
     "contact-duration": "contact_duration",
     "p0-min": "p0_min",
@@ -214,9 +215,14 @@ def test_url_sets_the_explorers_and_numbers_match_python(edition, mode, base_url
             _compare(cmp, str(i), COMPARISON_HASH[f"mu{i}"], COMPARISON_HASH[f"K{i}"],
                      COMPARISON_HASH[f"zeta{i}"])
 
+        s.page.goto(base_urls[(edition, mode)] + PAGE + _hash(FIELD_HASH),
+                    wait_until="load", timeout=60_000)
+        s.page.reload(wait_until="load")
         s.wait_ready("field")
         field = s.data("field")
-        _compare(field, "", float(field["mu"]), float(field["k"]), float(field["zeta"]))
+        for k, v in FIELD_HASH.items():
+            assert float(field[k[1:].lower()]) == v, (k, field[k[1:].lower()])
+        _compare(field, "", FIELD_HASH["fmu"], FIELD_HASH["fK"], FIELD_HASH["fzeta"])
         SCREENSHOT_DIR.mkdir(parents=True, exist_ok=True)
         s.page.screenshot(path=str(SCREENSHOT_DIR / f"explorers-{edition}-{mode}.png"),
                           full_page=True)

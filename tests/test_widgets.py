@@ -151,7 +151,7 @@ def test_comparison_and_field_bundles() -> None:
     assert parts["opts"]["presetsPicked"] == ["fig8a", "fig8b"]
     field = _html_parts(FieldView("fig4")._repr_html_())
     assert field["kind"] == "field" and field["packed"] is None
-    assert field["opts"]["useHash"] is False  # the URL hash belongs to the explorer
+    assert field["opts"]["useHash"] is True  # its own keys: #fmu=..&fK=..&fzeta=..
     assert field["id"] != parts["id"]
 
 

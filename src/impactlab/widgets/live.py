@@ -137,7 +137,7 @@ class _Live(anywidget.AnyWidget):
     def _static_options(self) -> dict:
         opts = {k: v for k, v in self._options.items() if k != "exact"}
         opts["params"] = self.state()
-        opts["useHash"] = self._KIND != "field"
+        opts["useHash"] = True  # explorer #mu=.., comparison #mu1=.., field #fmu=..
         return opts
 
     def _repr_html_(self) -> str:
