@@ -215,7 +215,7 @@ def _resolve_index(app, doctree, fromdocname):
         order = sorted(rows_by_doc)
     for node in list(doctree.findall(exercise_index)):
         table = nodes.table(classes=["il-exercise-index"])
-        cols = ("exercise", "chapter", "kind", "difficulty", "time", "hints", "self-check",
+        cols = ("exercise", "chapter", "kind · difficulty · time", "hints", "self-check boxes",
                 "objectives served")
         tgroup = nodes.tgroup(cols=len(cols))
         table += tgroup
@@ -242,9 +242,8 @@ def _resolve_index(app, doctree, fromdocname):
                 chap = nodes.reference("", "", refuri=chap_uri)
                 chap += nodes.Text(_title_of(env, doc))
                 cells = [nodes.paragraph("", "", ref), nodes.paragraph("", "", chap),
-                         nodes.paragraph(text=ex["kind"]),
-                         nodes.paragraph(text="★" * ex["difficulty"]),
-                         nodes.paragraph(text=f"{ex['time']} min"),
+                         nodes.paragraph(text=f"{ex['kind']} · {'★' * ex['difficulty']} · "
+                                              f"{ex['time']} min"),
                          nodes.paragraph(text=str(ex.get("hints", 0))),
                          nodes.paragraph(text=str(ex.get("selfchecks", 0) or "–")),
                          _objectives_cell(ex)]

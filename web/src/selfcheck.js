@@ -153,7 +153,7 @@
         verdict.textContent = r.reason === "empty" ? "Type an answer first." :
           "Not a number: write e.g. 0.0123, -4.5 or 1.2e-3.";
       } else if (r.ok) {
-        verdict.textContent = "✓ Right (within the tolerance).";
+        verdict.textContent = spec.kind === "number" ? "✓ Right (within the tolerance)." : "✓ Right.";
         el.classList.add("il-right");
       } else {
         verdict.textContent = "✗ Not right yet. Try again, or open a hint.";
