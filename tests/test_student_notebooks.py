@@ -23,12 +23,14 @@ STUDENT_HTML = ROOT / "_build" / "student" / "_build" / "html"
 
 #: every chapter page: the MyST sources of the toc (book/*.md)
 CHAPTERS = sorted(p.stem for p in BOOK.glob("*.md"))
-#: chapters whose code runs in seconds, executed headless below: about 100 s together on
-#: the shared 2-core machine (measured 05:20 UTC, under load); the slower ones (the exact
-#: solution's series, sweeps over the grid, convergence studies: 20-90 s each there) run
-#: the same code as the book build, which executes every chapter
-FAST = ["model", "model_parameters", "rigid", "rigid_peak", "exact_waves", "numerics",
-        "explore", "limits", "limits_estimates", "notation", "exercises", "references"]
+#: chapters whose code runs in seconds, executed headless below: 58 s of execution together
+#: (74 s for the test) on the shared 2-core machine; the slower ones (the exact solution's
+#: series, sweeps over the grid, convergence studies: 30-90 s each under load) run the same
+#: code cells as the book build, which executes every chapter
+FAST = ["intro", "model", "model_parameters", "model_dimensionless", "rigid", "rigid_peak",
+        "rigid_vs_exact", "exact_waves", "numerics", "numerics_updates", "results_histories",
+        "explore", "limits", "limits_estimates", "paper_vs_book", "notation", "exercises",
+        "references"]
 
 
 def _built(folder: Path, target: str) -> Path:
@@ -92,8 +94,14 @@ def test_every_chapter_has_a_student_notebook_linked_from_its_page(student_dir):
 def test_student_notebooks_have_no_solution_text(student_dir):
     sols = _solutions()
     assert len(sols) >= 12
+    # a phrase of a solution that also occurs outside every solution proves nothing
+    outside = _norm("\n".join(notebooks.strip_solutions(p.read_text())
+                               for p in BOOK.glob("*.md")))
+    distinctive = [(label, [f for f in frags if _norm(f) not in outside])
+                   for _, label, frags in sols]
+    assert all(frags for _, frags in distinctive), "a solution with nothing distinctive"
     texts = {p.stem: _text(nbformat.read(p, as_version=4)) for p in student_dir.glob("*.ipynb")}
-    leaks = [(chapter, label, frag) for chapter, label, frags in sols for frag in frags
+    leaks = [(label, frag, name) for label, frags in distinctive for frag in frags
              for name, text in texts.items() if _norm(frag) in text]
     assert not leaks, leaks[:5]
     for name, text in texts.items():
