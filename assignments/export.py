@@ -53,8 +53,10 @@ def _plain(text: str) -> str:
     return _ROLE.sub(role, text)
 
 
-def _identifier(label: str, chapter: str, answer: str) -> str:
-    short = label.removeprefix("ex-").removeprefix(f"{chapter}-")
+def _identifier(label: str, answer: str) -> str:
+    """The Python name of answer ``answer`` of ``ex-<chapter>-<name>``: ``<name>_<answer>``."""
+    parts = label.split("-", 2)
+    short = parts[2] if len(parts) == 3 else label.removeprefix("ex-")
     name = re.sub(r"\W", "_", f"{short}_{answer}")
     if not name.isidentifier():
         raise ValueError(f"exercise {label!r}: answer {answer!r} gives no Python name ({name!r})")
@@ -114,7 +116,7 @@ def master_notebook(chapter: str, exercises: list) -> nbf.NotebookNode:
     for ex in exercises:
         graded = graded_answers(ex.label)
         qname = ex.label.removeprefix("ex-").replace("-", "_")
-        names = {a: _identifier(ex.label, chapter, a) for a in graded}
+        names = {a: _identifier(ex.label, a) for a in graded}
         cells.append(_raw("# BEGIN QUESTION\n" + yaml.safe_dump({"name": qname},
                                                                 sort_keys=False)))
         md = [f"## {ex.title}\n", _plain(ex.statement), ""]
@@ -156,11 +158,18 @@ def master_notebook(chapter: str, exercises: list) -> nbf.NotebookNode:
     return nb
 
 
-def export(out: Path, book: Path, chapters=None, otter: str | None = None) -> dict[str, Path]:
+def export(out: Path, book: Path, chapters=None, labels=None,
+           otter: str | None = None) -> dict[str, Path]:
     """Write the master notebooks and run ``otter assign`` on each; return chapter -> the
-    chapter's output folder."""
+    chapter's output folder. ``chapters``: only these; ``labels``: only these exercises."""
     otter = otter or str(Path(sys.executable).with_name("otter"))
     found = compute_exercises(book)
+    if labels:
+        unknown = set(labels) - {ex.label for exs in found.values() for ex in exs}
+        if unknown:
+            raise ValueError(f"labels: not graded compute exercises: {sorted(unknown)}")
+        found = {c: [ex for ex in exs if ex.label in labels] for c, exs in found.items()}
+        found = {c: exs for c, exs in found.items() if exs}
     if chapters:
         unknown = set(chapters) - set(found)
         if unknown:

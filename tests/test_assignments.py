@@ -53,21 +53,32 @@ def test_every_compute_exercise_with_a_tolerance_is_a_question():
         for ex in exs:
             assert f'name: {ex.label.removeprefix("ex-").replace("-", "_")}' in src
             for name, ans in export.graded_answers(ex.label).items():
-                ident = export._identifier(ex.label, chapter, name)
+                ident = export._identifier(ex.label, name)
                 # a hidden test compares with the key's value within the key's tolerance
                 assert (f"abs({ident} - {float(ans.value)!r}) <= {float(ans.tol)!r}"
                         in src), (ex.label, name)
 
 
+LABELS = ("ex-model-groups", "ex-model-scales")
+
+
 @pytest.fixture(scope="module")
 def model_assignment(tmp_path_factory):
+    """The assignment of the two exercises above (the chapter's other ones left out)."""
     out = tmp_path_factory.mktemp("assignments")
-    dist = export.export(out, ROOT / "book", chapters=["model"])["model"]
+    chapters = {ex.chapter for ex in exercises(ROOT / "book") if ex.label in LABELS}
+    assert len(chapters) == 1, chapters
+    (dist,) = export.export(out, ROOT / "book", labels=LABELS).values()
     return dist
 
 
+def _student_notebook(dist: Path) -> Path:
+    (path,) = (dist / "student").glob("*.ipynb")
+    return path
+
+
 def test_student_notebook_has_public_tests_only(model_assignment):
-    student = model_assignment / "student" / "model.ipynb"
+    student = _student_notebook(model_assignment)
     nb = nbformat.read(student, as_version=4)
     raw = student.read_text()
     assert "impactlab_instructor" not in raw and "_key(" not in raw
@@ -75,7 +86,7 @@ def test_student_notebook_has_public_tests_only(model_assignment):
     assert set(tests) == {"model_groups", "model_scales"}
     assert all("hidden=True" not in t and "hidden=False" in t for t in tests.values())
     # no answer of the key in the student's notebook (to the digits the tolerance needs)
-    for label in ("ex-model-groups", "ex-model-scales"):
+    for label in LABELS:
         for name, ans in export.graded_answers(label).items():
             digits = max(0, -math.floor(math.log10(ans.tol)))
             shown = f"{abs(ans.value):.{digits}f}".rstrip("0").rstrip(".")
@@ -86,7 +97,7 @@ def test_student_notebook_has_public_tests_only(model_assignment):
 
 
 def _submission(dist: Path, tmp_path: Path, code: dict, name: str) -> Path:
-    nb = nbformat.read(dist / "student" / "model.ipynb", as_version=4)
+    nb = nbformat.read(_student_notebook(dist), as_version=4)
     for cell in nb.cells:
         for prefix, body in code.items():
             if cell.cell_type == "code" and cell.source.startswith(f"{prefix}_") \
@@ -114,3 +125,10 @@ def test_grading_a_right_and_a_wrong_submission(model_assignment, tmp_path):
                              str(ag), quiet=True)
     assert (wrong.total, wrong.possible) == (6, 8), wrong.summary()
     assert (wrong.get_score("model_groups"), wrong.get_score("model_scales")) == (2, 4)
+
+
+def test_unknown_chapter_is_an_error(tmp_path, capsys):
+    assert export.main(["--out", str(tmp_path), "--chapters", "model,nosuch"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "chapters" in err[0] and "nosuch" in err[0]
+    assert not any(tmp_path.iterdir())
