@@ -177,6 +177,14 @@ def export(out: Path, book: Path, chapters=None, labels=None,
                              f"allowed: {sorted(found)}")
         found = {c: found[c] for c in chapters}
     (out / "source").mkdir(parents=True, exist_ok=True)
+    if not chapters and not labels:
+        # a chapter that no longer has compute exercises (or no longer exists) leaves nothing
+        for old in out.iterdir():
+            if old.name != "source" and old.name not in found and (old / "student").is_dir():
+                shutil.rmtree(old)
+        for old in (out / "source").glob("*.ipynb"):
+            if old.stem not in found:
+                old.unlink()
     done = {}
     for chapter, exs in found.items():
         master = out / "source" / f"{chapter}.ipynb"
