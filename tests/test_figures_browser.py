@@ -110,7 +110,8 @@ def test_the_check_catches_bare_and_shrunk_images(tmp_path: Path, browser) -> No
         '<svg xmlns="http://www.w3.org/2000/svg" width="900" height="100">'
         '<rect width="900" height="100" fill="red"/></svg>', encoding="utf-8")
     (tmp_path / "page.html").write_text(
-        "<html><head><style>figure{margin:0}</style></head><body><main><article style='width:400px'>"
+        "<html><head><style>figure{margin:0}</style></head>"
+        "<body><main><article style='width:400px'>"
         "<figure id='a'><img src='wide.png' style='max-width:100%'>"
         "<figcaption><span class='caption-number'>Fig. 1 </span>"
         "<span class='caption-text'>A raster figure, shrunk.</span></figcaption></figure>"

@@ -254,6 +254,11 @@ def test_isometric_has_a_key_of_its_stations(sol4):
     solids = mesh.cmap(mesh.norm(np.linspace(0.0, 0.5, 11)))
     line_colors = [mcolors.to_hex(ln.get_color()) for ln in fig.axes[0].get_lines()]
     assert [mcolors.to_hex(c) for c in solids] == line_colors
+    # the key sits clear of the 3-D box's tick labels and axis labels
+    frame = key.get_window_extent()
+    for t in visible_texts(fig):
+        if t.axes is fig.axes[0]:
+            assert not boxes_overlap(t.get_window_extent(), frame), t.get_text()
 
 
 def test_intro_figure_shows_acceleration_and_pressure_of_both_items(sols):

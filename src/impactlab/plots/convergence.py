@@ -164,14 +164,16 @@ def plot_convergence(rows, presets=("fig4", "fig7"), methods=_DEFAULT_METHODS,
                 ax.loglog(dts, errs, label=f"{m}: {r_all:.2f} ({r_fin:.2f})", ms=5,
                           **STYLE.get(m, {}))
             ax.axhline(THREE_FIGURES, color="k", lw=0.8, ls=":")
-            ax.text(0.98, THREE_FIGURES, "3 figures", transform=ax.get_yaxis_transform(),
-                    ha="right", va="bottom", fontsize=SMALL)
+            # room under the data for the legend: the axis reaches 60 % of the data's
+            # decades lower
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo / (hi / lo) ** 0.6, hi)
             ax.set_xlabel(r"time step $\Delta t = \Delta x$ ($\ell/c$)")
             ax.set_ylabel(f"max error of {QUANTITY_LABELS[q]} / its max")
             ax.set_title(f"{name} ($\\mu$={params['mu']:g}, K={params['K']:g}, "
                          f"$\\zeta$={params['zeta']:g})\n{QUANTITY_LABELS[q]}", fontsize=TITLE)
             ax.grid(True, which="major", alpha=0.3)
-            ax.legend(fontsize=SMALL, title=f"order: all (smallest {fit_last})",
+            ax.legend(fontsize=SMALL, title=f"order: all (smallest {fit_last})\ndotted: 3 figures",
                       title_fontsize=SMALL, loc="lower right", borderpad=0.3,
                       handlelength=1.4)
     fig.fitted = fitted
@@ -481,10 +483,14 @@ def plot_arrival_comparison(cases, quantity: str = "P0", before: float = 0.015,
     for ax, (exact, sols, t_arr) in zip(axes[:, 0], cases, strict=True):
         plot_arrival_zoom(exact, sols, t_arr, before=before, after=after, quantity=quantity,
                           ax=ax)
+        handles, labels = ax.get_legend_handles_labels()
+        ax.get_legend().remove()
         p = exact.params
         ax.set_title(rf"$\mu$ = {p.mu:g}, K = {p.K:g}, $\zeta$ = {p.zeta:g}: arrival n = "
                      rf"{t_arr:g}, ringing width $1/(4\mu n)$ = {ringing_width(p, t_arr):.2g}",
                      fontsize=TITLE)
+    # one key for all panels, under them, off the data
+    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=SMALL)
     return fig
 
 

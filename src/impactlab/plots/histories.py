@@ -106,8 +106,8 @@ def plot_isometric(sol, n_x: int = 11, per_unit: int = 40, negate: bool = True,
     """
     if ax is None:
         fig = plt.figure(figsize=(COLUMN_WIDTH, 4.0))
-        ax = fig.add_subplot(projection="3d")
-        fig.subplots_adjust(left=0.0, right=0.86, bottom=0.02, top=0.98)
+        # the 3-D box on the left 80 %; its z axis labels, then the station key, on the right
+        ax = fig.add_axes((-0.06, 0.0, 0.80, 1.0), projection="3d")
     fig = ax.figure
     t = time_grid(sol.t_end, per_unit)
     xs = np.linspace(0.0, 0.5, n_x)
@@ -119,7 +119,7 @@ def plot_isometric(sol, n_x: int = 11, per_unit: int = 40, negate: bool = True,
         ax.plot(t, np.full_like(t, x), p, lw=0.8, color=col)
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel(r"$x$")
-    ax.set_zlabel(r"$-P(x,t)/V$" if negate else r"$P(x,t)/V$")
+    ax.set_zlabel(r"$-P(x,t)/V$" if negate else r"$P(x,t)/V$", labelpad=6)
     ax.set_ylim(0.0, 0.5)
     ax.set_xlim(0.0, sol.t_end)
     ax.set_box_aspect((2.4, 1.0, 0.9), zoom=1.2)
@@ -130,7 +130,10 @@ def plot_isometric(sol, n_x: int = 11, per_unit: int = 40, negate: bool = True,
     bounds = np.concatenate([xs - step / 2, [xs[-1] + step / 2]])
     key = mpl.cm.ScalarMappable(norm=mpl.colors.BoundaryNorm(bounds, n_x),
                                 cmap=mpl.colors.ListedColormap(colors))
-    cb = fig.colorbar(key, ax=ax, shrink=0.7, pad=0.02, ticks=xs[:: max(1, (n_x - 1) // 5)])
+    cax = fig.add_axes((0.88, 0.2, 0.02, 0.6))
+    ticks = xs[:: max(1, (n_x - 1) // 5)]
+    cb = fig.colorbar(key, cax=cax, ticks=ticks)
+    cb.set_ticklabels([f"{v:g}" for v in ticks])
     cb.set_label(r"station $x$ (0: contrecoup wall)", fontsize=SMALL)
     cb.ax.tick_params(labelsize=SMALL)
     return fig
