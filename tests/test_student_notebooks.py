@@ -91,6 +91,16 @@ def test_every_chapter_has_a_student_notebook_linked_from_its_page(student_dir):
         assert "_sources/" not in page, f"book/{name}.html links to a page source"
 
 
+def test_glued_values_are_filled_in(student_dir):
+    """The prose reads as in the book: no myst-nb glue role or directive (unknown to
+    JupyterLab) is left; the values come from the same build."""
+    for path in sorted(student_dir.glob("*.ipynb")):
+        nb = nbformat.read(path, as_version=4)
+        left = [m.group(0) for c in nb.cells if c.cell_type == "markdown"
+                for m in re.finditer(r"\{glue(?::\w+)?\}`?[^`\n]*", c.source)]
+        assert not left, (path.name, left[:3])
+
+
 def test_student_notebooks_have_no_solution_text(student_dir):
     sols = _solutions()
     assert len(sols) >= 12

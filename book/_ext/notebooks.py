@@ -47,6 +47,10 @@ _SELFCHECK = re.compile(
     r"^```\{selfcheck\}[^\n]*\n(?::prompt:[ \t]*(?P<prompt>[^\n]*)\n)?```[ \t]*\n", re.M)
 _EXPLORER = re.compile(r"\{explorer\}`(?P<state>[^`]+)`")
 _DIFFICULTY = {"1": "introductory", "2": "intermediate", "3": "advanced"}
+#: myst-nb's glue directives (a glued table, equation or figure), unknown to JupyterLab
+_GLUE_DIRECTIVE = re.compile(
+    r"^(?P<fence>`{3,}|:{3,})\{glue:(?P<kind>md|math|figure)\}[ \t]*(?P<name>\S+)[ \t]*\n"
+    r"(?P<opts>(?::[\w-]+:[^\n]*\n)*)(?P<body>.*?)^(?P=fence)[ \t]*$", re.M | re.S)
 
 NOTEBOOK_DIR = "_notebooks"
 
@@ -87,6 +91,36 @@ def _plain_exercise_markup(text: str) -> str:
     return _EXPLORER.sub(explorer, _SELFCHECK.sub(selfcheck, _META.sub(meta, text)))
 
 
+_GLUE_MD_ROLE = re.compile(r"\{glue:md\}`([^`:]+)(?::[^`]*)?`")
+
+
+def _glue_directives(text: str, glued: dict) -> str:
+    """The glue directives replaced by what they show: the glued Markdown table, the glued
+    equation, or a figure's caption (the code cell that draws it shows it when run)."""
+
+    def sub(m: re.Match) -> str:
+        data = glued.get(m.group("name"), {}).get("data", {})
+        kind = m.group("kind")
+        if kind == "md" and "text/markdown" in data:
+            return data["text/markdown"].strip()
+        if kind == "math" and "text/latex" in data:
+            latex = data["text/latex"].strip().strip("$").strip()
+            latex = latex.removeprefix("\\displaystyle").strip()
+            return f"$$\n{latex}\n$$"
+        if kind == "figure":
+            caption = m.group("body").strip()
+            return (f"*Figure (drawn by a code cell of this notebook when it runs):* {caption}"
+                    if caption else "*Figure: drawn by a code cell of this notebook.*")
+        return m.group(0)
+
+    def role(m: re.Match) -> str:
+        data = glued.get(m.group(1), {}).get("data", {})
+        value = data.get("text/markdown", data.get("text/plain"))
+        return value.strip() if value is not None else m.group(0)
+
+    return _GLUE_MD_ROLE.sub(role, _GLUE_DIRECTIVE.sub(sub, text))
+
+
 def chapter_notebook(source: Path, glued: dict, student: bool, repository_url: str = ""):
     """The notebook (nbformat) of chapter ``source``; ``glued``: its glue.json values."""
     import jupytext
@@ -96,7 +130,7 @@ def chapter_notebook(source: Path, glued: dict, student: bool, repository_url: s
     text = source.read_text(encoding="utf-8")
     if student:
         text = strip_solutions(text)
-    text = _plain_exercise_markup(text)
+    text = _glue_directives(_plain_exercise_markup(text), glued)
     text, _missing = substitute(text, glued, repository_url)
     nb = jupytext.reads(text, fmt="md:myst")
     # not paired with a text file: jupytext in JupyterLab must not look for one
