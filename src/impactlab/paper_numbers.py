@@ -254,15 +254,16 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
     est = paper_estimates()
     kf_paper = float(est.stated["k_f_kgf_mm"])
     rows = [
-        PaperNumber("Parameters", "fluid mass $m_f$ (1,500 cm³ at 1.02 g/cm³), kg", "1.53",
-                    est.fluid_mass, "doc:model"),
-        PaperNumber("Parameters", "mass ratio $\\mu = m_f/m$ (skull 3.0 kg)", "0.5", est.mu,
-                    "doc:model"),
-        PaperNumber("Parameters", "mass ratio $\\mu$, dried skull (0.3 kg)", "5",
-                    est.mu_dried, "doc:model"),
-        PaperNumber("Parameters", "fluid spring $k_f = BA/\\ell$, kg/mm", "267",
-                    est.fluid_stiffness / KGF_PER_MM, "doc:model"),
-        PaperNumber("Parameters", "stiffness ratio $K = k/k_f$", "0.0187", est.K, "doc:model",
+        PaperNumber("Parameters", "fluid mass $m_f$, kg", "1.53",
+                    est.fluid_mass, "doc:model_parameters"),
+        PaperNumber("Parameters", "mass ratio $\\mu = m_f/m$", "0.5", est.mu,
+                    "doc:model_parameters"),
+        PaperNumber("Parameters", "$\\mu$, dried skull", "5",
+                    est.mu_dried, "doc:model_parameters"),
+        PaperNumber("Parameters", "$k_f = BA/\\ell$, kg/mm", "267",
+                    est.fluid_stiffness / KGF_PER_MM, "doc:model_parameters"),
+        PaperNumber("Parameters", "stiffness ratio $K = k/k_f$", "0.0187", est.K,
+                    "doc:model_parameters",
                     procedure=est.spring_stiffness / KGF_PER_MM / kf_paper,
                     note=f"the paper divides by its rounded $k_f$ = 267: "
                          f"{est.spring_stiffness / KGF_PER_MM / kf_paper:.5f}"),
@@ -275,9 +276,9 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
         PaperNumber("Fig. 4", "most negative contrecoup $P/V$", t4["p0_min"], s4.p0_min.value,
                     "results-fig4"),
         PaperNumber("Fig. 4", "its time $t$", t4["t_p0_min"], s4.p0_min.t, "results-fig4"),
-        PaperNumber("Fig. 4", "rebound time (\"approximately\")", t4["rebound"], s4.t_contact,
+        PaperNumber("Fig. 4", "rebound time", t4["rebound"], s4.t_contact,
                     "results-fig4"),
-        PaperNumber("Fig. 4", "peak $\\lvert P\\rvert/V$ used for mean and range",
+        PaperNumber("Fig. 4", "peak $\\lvert P\\rvert/V$ in mean, range",
                     t4["peak_abs"], abs(pv["peak"].value), "results-fig4",
                     procedure=abs(float(t4["p0_min"])),
                     note="the paper's own two-figure peak, 0.029, written with a zero"),
@@ -306,7 +307,7 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
             note = "only '18.' is legible in the scan"
         last = last_grid_time_before(s.t_contact)
         rows.append(PaperNumber(
-            fig, "last time-axis label, against the rebound time", printed, s.t_contact,
+            fig, "last time-axis label (rebound $t_c$)", printed, s.t_contact,
             "results-fig8b" if name == "fig8b" else "results-axis-labels",
             procedure=last,
             note=(note + "; " if note else "")
@@ -321,7 +322,7 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
             note=f"ours at t = {s.accel_peak.t:.2f}; largest after the first reflection "
                  f"(t ≥ 1): {abs(later.value):.4f}"))
         rows.append(PaperNumber(
-            f"Table, item {item}", "$[P(0,t)/V]_{max}$ (magnitude of the most negative)",
+            f"Table, item {item}", "$[P(0,t)/V]_{max}$, magnitude",
             txt["p0_peak"], abs(s.p0_min.value), "doc:injury_index", source="graph",
             note=f"at t = {s.p0_min.t:.2f}"))
     return rows
@@ -336,8 +337,9 @@ def status_counts(rows: list[PaperNumber]) -> dict[str, int]:
 
 
 #: Short link texts for the places that explain the comparisons.
-LINK_TEXT = {"doc:model": "model", "doc:injury_index": "the table", "results-fig4": "Fig. 4",
-             "results-axis-labels": "time axes", "results-fig8b": "33.80"}
+LINK_TEXT = {"doc:model_parameters": "estimates", "doc:injury_index": "the table",
+             "results-fig4": "Fig. 4", "results-axis-labels": "time axes",
+             "results-fig8b": "33.80"}
 
 
 def _link(target: str) -> str:
