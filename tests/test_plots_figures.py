@@ -299,3 +299,12 @@ def test_legend_texts_not_smaller_than_minimum(sols):
     for ax in fig.axes[:2]:
         assert all(t.get_fontsize() >= MIN_FONT for t in ax.get_legend().get_texts())
     assert all(isinstance(ln, Line2D) for ln in fig.axes[0].get_lines())
+
+
+def test_exact_vs_rigid_legends_cover_no_curve(sols):
+    fig = rg.plot_exact_vs_rigid(sols["fig8a"], n=600)
+    renderer(fig)
+    for ax in fig.axes[:2]:
+        box = ax.get_legend().get_window_extent()
+        for ln in _curves(ax):
+            assert not _display_path(ln).intersects_bbox(box, filled=False), ln.get_label()

@@ -457,9 +457,12 @@ def plot_exact_vs_rigid(solution: ExactSolution, n=4000, axes=None, title=None):
     ax2.set_xlabel(r"$t$ (units of $\ell/c$)")
     for ax in axes:
         ax.axhline(0.0, color="0.6", lw=0.8)
-        ax.legend(fontsize=SMALL, loc="lower right")
         ax.grid(alpha=0.3)
         ax.set_xlim(0.0, solution.t_end)
+        # room under the curves for a one-row legend, so that it covers no data
+        lo, hi = ax.get_ylim()
+        ax.set_ylim(lo - 0.3 * (hi - lo), hi)
+        ax.legend(fontsize=SMALL, loc="lower center", ncol=2)
     if title is None:
         title = rf"$\mu = {p.mu:g}$, $K = {p.K:g}$, $\zeta = {p.zeta:g}$: exact vs rigid body"
     ax1.set_title(title, fontsize=TITLE)
