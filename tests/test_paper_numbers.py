@@ -112,11 +112,11 @@ def test_every_printed_number_of_the_paper_is_in_the_table(rows):
             assert text in texts, f"{case} {key} = {text} missing from the table"
     assert ("Fig. 8a", "18.…") in printed
     for v in ("1.53", "0.5", "5", "267", "0.0187"):
-        assert ("Parameters", v) in printed
+        assert ("Estimate", v) in printed
 
 
 def test_parameter_estimates_recomputed_by_hand(rows):
-    by = {r.printed: r.ours for r in rows if r.where == "Parameters"}
+    by = {r.printed: r.ours for r in rows if r.where == "Estimate"}
     assert by["1.53"] == pytest.approx(1500 * 1.02 / 1000)
     assert by["0.5"] == pytest.approx(1500 * 1.02 / 1000 / 3.0)
     assert by["5"] == pytest.approx(1.5 / 0.3)

@@ -197,7 +197,8 @@ class PaperNumber:
     Attributes
     ----------
     where : str
-        Where the paper prints it ("Fig. 4", "Table, item 2", "Parameters").
+        Where the paper prints it ("Fig. 4", "Table 2" for its table's item 2,
+        "Estimate" for its biomechanical parameter estimates).
     quantity : str
         What it is (Markdown allowed).
     printed : str
@@ -254,15 +255,15 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
     est = paper_estimates()
     kf_paper = float(est.stated["k_f_kgf_mm"])
     rows = [
-        PaperNumber("Parameters", "fluid mass $m_f$, kg", "1.53",
+        PaperNumber("Estimate", "fluid mass $m_f$, kg", "1.53",
                     est.fluid_mass, "doc:model_parameters"),
-        PaperNumber("Parameters", "mass ratio $\\mu = m_f/m$", "0.5", est.mu,
+        PaperNumber("Estimate", "mass ratio $\\mu = m_f/m$", "0.5", est.mu,
                     "doc:model_parameters"),
-        PaperNumber("Parameters", "$\\mu$, dried skull", "5",
+        PaperNumber("Estimate", "$\\mu$, dried skull", "5",
                     est.mu_dried, "doc:model_parameters"),
-        PaperNumber("Parameters", "$k_f = BA/\\ell$, kg/mm", "267",
+        PaperNumber("Estimate", "$k_f = BA/\\ell$, kg/mm", "267",
                     est.fluid_stiffness / KGF_PER_MM, "doc:model_parameters"),
-        PaperNumber("Parameters", "stiffness ratio $K = k/k_f$", "0.0187", est.K,
+        PaperNumber("Estimate", "stiffness ratio $K = k/k_f$", "0.0187", est.K,
                     "doc:model_parameters",
                     procedure=est.spring_stiffness / KGF_PER_MM / kf_paper,
                     note=f"the paper divides by its rounded $k_f$ = 267: "
@@ -273,7 +274,7 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
     pv = fig4_peak_valley(s4, float(t4["t_p0_min"]))
     pk, vl = float(t4["peak_abs"]), float(t4["valley_abs"])
     rows += [
-        PaperNumber("Fig. 4", "most negative contrecoup $P/V$", t4["p0_min"], s4.p0_min.value,
+        PaperNumber("Fig. 4", "most negative $P(0,t)/V$", t4["p0_min"], s4.p0_min.value,
                     "results-fig4"),
         PaperNumber("Fig. 4", "its time $t$", t4["t_p0_min"], s4.p0_min.t, "results-fig4"),
         PaperNumber("Fig. 4", "rebound time", t4["rebound"], s4.t_contact,
@@ -317,12 +318,12 @@ def paper_numbers(sols: dict[str, ExactSolution] | None = None) -> list[PaperNum
         txt = PAPER_TEXT[name]
         later = accel_peak_after(s, 1.0)
         rows.append(PaperNumber(
-            f"Table, item {item}", "$(A/V)_{max}$", txt["accel_peak"], abs(s.accel_peak.value),
+            f"Table {item}", "$(A/V)_{max}$", txt["accel_peak"], abs(s.accel_peak.value),
             "doc:injury_index", source="graph", shown=abs(later.value),
             note=f"ours at t = {s.accel_peak.t:.2f}; largest after the first reflection "
                  f"(t ≥ 1): {abs(later.value):.4f}"))
         rows.append(PaperNumber(
-            f"Table, item {item}", "$[P(0,t)/V]_{max}$, magnitude",
+            f"Table {item}", "$\\lvert P(0,t)/V\\rvert_{max}$",
             txt["p0_peak"], abs(s.p0_min.value), "doc:injury_index", source="graph",
             note=f"at t = {s.p0_min.t:.2f}"))
     return rows
