@@ -158,7 +158,17 @@ class exercise_index(nodes.General, nodes.Element):
 
 class ExerciseIndex(SphinxDirective):
     def run(self):
+        if not hasattr(self.env, "impactlab_index_docs"):
+            self.env.impactlab_index_docs = set()
+        self.env.impactlab_index_docs.add(self.env.docname)
         return [exercise_index("")]
+
+
+def _outdated(app, env, added, changed, removed):
+    """The index page shows every chapter's exercises: rebuild it with any chapter."""
+    if added or changed or removed:
+        return sorted(getattr(env, "impactlab_index_docs", set()) - set(changed) - set(added))
+    return []
 
 
 def _count_hints(app, doctree):
@@ -214,44 +224,31 @@ def _resolve_index(app, doctree, fromdocname):
     except Exception:  # noqa: BLE001 - fall back to alphabetical order
         order = sorted(rows_by_doc)
     for node in list(doctree.findall(exercise_index)):
-        table = nodes.table(classes=["il-exercise-index"])
-        cols = ("exercise", "chapter", "kind · difficulty · time", "hints", "self-check boxes",
-                "objectives served")
-        tgroup = nodes.tgroup(cols=len(cols))
-        table += tgroup
-        for _ in cols:
-            tgroup += nodes.colspec(colwidth=1)
-        head = nodes.thead()
-        tgroup += head
-        row = nodes.row()
-        for c in cols:
-            row += nodes.entry("", nodes.paragraph(text=c))
-        head += row
-        body = nodes.tbody()
-        tgroup += body
-        n = 0
+        out, n = [], 0
         for doc in sorted(rows_by_doc, key=lambda d: order.index(d) if d in order else 999):
+            chap = nodes.reference("", "", refuri=app.builder.get_relative_uri(fromdocname, doc))
+            chap += nodes.Text(_title_of(env, doc))
+            out.append(nodes.paragraph("", "", nodes.strong("", "", chap),
+                                       classes=["il-exindex-chapter"]))
+            items = nodes.bullet_list(classes=["il-exercise-index"])
             for ex in sorted(rows_by_doc[doc], key=lambda r: r["order"]):
                 n += 1
-                row = nodes.row()
                 uri = app.builder.get_relative_uri(fromdocname, doc) + "#" + ex["label"]
-                title = ex["title"]
                 ref = nodes.reference("", "", refuri=uri)
-                ref += nodes.Text(title)
-                chap_uri = app.builder.get_relative_uri(fromdocname, doc)
-                chap = nodes.reference("", "", refuri=chap_uri)
-                chap += nodes.Text(_title_of(env, doc))
-                cells = [nodes.paragraph("", "", ref), nodes.paragraph("", "", chap),
-                         nodes.paragraph(text=f"{ex['kind']} · {'★' * ex['difficulty']} · "
-                                              f"{ex['time']} min"),
-                         nodes.paragraph(text=str(ex.get("hints", 0))),
-                         nodes.paragraph(text=str(ex.get("selfchecks", 0) or "–")),
-                         _objectives_cell(ex)]
-                for cell in cells:
-                    row += nodes.entry("", cell)
-                body += row
+                ref += nodes.Text(ex["title"])
+                para = nodes.paragraph()
+                para += ref
+                checks = ex.get("selfchecks", 0)
+                para += nodes.Text(
+                    f" — {ex['kind']} · {'★' * ex['difficulty']} · about {ex['time']} min · "
+                    f"{ex.get('hints', 0)} hint{'s' if ex.get('hints', 0) != 1 else ''} · "
+                    + (f"{checks} self-check box{'es' if checks != 1 else ''}" if checks
+                       else "no self-check") + ". Serves: ")
+                para.extend(_objectives_cell(ex).children)
+                items += nodes.list_item("", para)
+            out.append(items)
         summary = nodes.paragraph(text=f"{n} exercises.", classes=["il-exercise-count"])
-        node.replace_self([summary, table])
+        node.replace_self([summary, *out])
 
 
 def _objectives_cell(ex):
@@ -290,6 +287,7 @@ def setup(app: Any) -> dict[str, Any]:
     app.connect("env-purge-doc", _purge)
     app.connect("env-merge-info", _merge)
     app.connect("doctree-read", _count_hints)
+    app.connect("env-get-outdated", _outdated)
     app.connect("doctree-resolved", _resolve_index)
     app.connect("builder-inited", _copy_assets)
     app.connect("html-page-context", _page_context, priority=450)
