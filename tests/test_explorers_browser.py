@@ -33,6 +33,7 @@ from test_browser import LOCAL_HOST, SCREENSHOT_DIR, browser, serve  # noqa: F40
 from impactlab import Params
 from impactlab.fd import solve_fd
 from impactlab.widgets import LIVE_DT
+from impactlab.widgets.frontend import read_manifest
 
 ROOT = Path(__file__).resolve().parents[1]
 EDITIONS = {
@@ -166,25 +167,28 @@ def _compare(data: dict, suffix: str, mu: float, K: float, zeta: float) -> None:
 
 @pytest.mark.parametrize("edition", list(EDITIONS))
 def test_scripts_only_on_pages_with_an_explorer(edition) -> None:
-    """book/_ext/live_explorers.py: uPlot, solver.js and explorers.js on the pages that
-    hold an explorer and on no other; their files are in the build; no widget manager
-    (the explorers' anywidget state is not embedded)."""
+    """book/_ext/live_explorers.py: uPlot and the scripts of web/src/manifest.txt (in its
+    order) on the pages that hold an explorer and on no other; their files are in the
+    build; no widget manager (the explorers' anywidget state is not embedded)."""
     d = _html_dir(edition)
-    for name in ("solver.js", "explorers.js", "explorers.css"):
+    names = read_manifest(ROOT / "web" / "src" / "manifest.txt")
+    for name in [*names, "explorers.css"]:
         built = (d / "_impactlab" / name).read_bytes()
         assert built == (ROOT / "web" / "src" / name).read_bytes(), name
+    wanted = ["_vendor/uplot/uPlot.iife.min.js", *(f"_impactlab/{n}" for n in names),
+              "_impactlab/explorers.css"]
     with_explorer = []
     for page in sorted(d.rglob("*.html")):
         if any(part.startswith("_") for part in page.relative_to(d).parts):
             continue
         html = page.read_text(encoding="utf-8", errors="replace")
         has = "data-impactlab-explorer=" in html
-        scripts = [s for s in ("_vendor/uplot/uPlot.iife.min.js", "_impactlab/solver.js",
-                               "_impactlab/explorers.js", "_impactlab/explorers.css")
-                   if s in html]
-        assert scripts == ([] if not has else scripts) and (not has or len(scripts) == 4), (
+        scripts = [s for s in wanted if s in html]
+        assert scripts == (wanted if has else []), (
             f"{page.relative_to(d)}: explorer {has}, scripts {scripts}")
         if has:
+            order = [html.index(s) for s in wanted[:-1]]
+            assert order == sorted(order), f"{page.relative_to(d)}: scripts out of order"
             with_explorer.append(page.relative_to(d).as_posix())
             assert "widget-state+json" not in html and "embed-amd.js" not in html
     assert PAGE in with_explorer

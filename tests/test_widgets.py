@@ -175,15 +175,15 @@ def test_esm_is_the_book_front_end_plus_render() -> None:
 
 
 def test_live_dt_is_the_pages() -> None:
-    """solution() solves at the step the page uses (explorers.js: ``var DT = ...``)."""
-    js = (frontend.web_dir() / "src" / "explorers.js").read_text(encoding="utf-8")
+    """solution() solves at the step the page uses (explorers/format.js: ``var DT = ...``)."""
+    js = (frontend.web_dir() / "src" / "explorers" / "format.js").read_text(encoding="utf-8")
     m = re.search(r"^\s*var DT = ([0-9.eE+-]+);", js, re.M)
     assert m and float(m.group(1)) == LIVE_DT
 
 
 def test_missing_front_end_is_a_clear_error(monkeypatch, tmp_path) -> None:
     monkeypatch.setenv("IMPACTLAB_WEB_DIR", str(tmp_path))
-    with pytest.raises(FileNotFoundError, match="solver.js is missing"):
+    with pytest.raises(FileNotFoundError, match="manifest.txt is missing"):
         Explorer("fig4")
 
 

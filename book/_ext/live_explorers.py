@@ -4,13 +4,15 @@ The explorers (``impactlab.widgets``) render in the static book as a ``text/html
 output: a ``<div data-impactlab-explorer=...>`` and a classic inline script that calls
 ``ImpactLab.explorers.mount`` (see ``impactlab.widgets.frontend``). This extension
 
-* copies the browser code ``web/src/*.js`` and ``*.css`` into ``<outdir>/_impactlab/``
-  (not ``_static/``: Jupyter Book adds a ``<script>`` tag to every page for each ``.js``
-  found there);
+* copies the browser code ``web/src/**/*.js`` and ``*.css`` into ``<outdir>/_impactlab/``,
+  keeping the folders (not ``_static/``: Jupyter Book adds a ``<script>`` tag to every
+  page for each ``.js`` found there);
 * adds ``<link>``/``<script>`` tags for uPlot (vendored by ``make vendor`` into
-  ``_vendor/uplot/``, copied by ``html_extra_path``), ``solver.js`` and
-  ``explorers.js`` to the pages whose body contains an explorer, and to no other page.
-  Classic scripts with relative paths, so the page works from ``file://`` too;
+  ``_vendor/uplot/``, copied by ``html_extra_path``) and for the scripts listed in
+  ``web/src/manifest.txt``, in its order (``solver.js``, then ``explorers/*.js``; the one
+  place the load order is defined, read also by ``impactlab.widgets.frontend``), to the
+  pages whose body contains an explorer, and to no other page. Classic scripts with
+  relative paths, so the page works from ``file://`` too;
 * drops the explorers' anywidget models from the page's embedded widget state: the
   book shows the ``text/html`` view (``nb_mime_priority_overrides``), and the html
   widget manager would otherwise try to load the ``anywidget`` module from a CDN. If no
@@ -30,10 +32,10 @@ from docutils import nodes
 
 MARKER = "data-impactlab-explorer="
 OUT_SUBDIR = "_impactlab"
-# Load order: uPlot first, then the solver, then the explorers that use both.
+# Load order: uPlot first, then the files of web/src/manifest.txt in its order.
 UPLOT_JS = "../_vendor/uplot/uPlot.iife.min.js"
 UPLOT_CSS = "../_vendor/uplot/uPlot.min.css"
-WEB_JS = ("solver.js", "explorers.js")
+MANIFEST = "manifest.txt"
 WEB_CSS = ("explorers.css",)
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 
@@ -42,17 +44,27 @@ def _web_src(app: Any) -> Path:
     return Path(app.confdir) / app.config.impactlab_web_dir
 
 
+def _web_js(app: Any) -> list[str]:
+    """The scripts of ``web/src/manifest.txt``, in order, relative to ``web/src/``."""
+    path = _web_src(app) / MANIFEST
+    if not path.is_file():
+        raise FileNotFoundError(f"live_explorers: {path} (the scripts' load order) is missing")
+    names = [ln.strip() for ln in path.read_text(encoding="utf-8").splitlines()]
+    return [n for n in names if n and not n.startswith("#")]
+
+
 def _copy_assets(app: Any) -> None:
     if app.builder.format != "html":
         return
     src = _web_src(app)
-    missing = [n for n in WEB_JS + WEB_CSS if not (src / n).is_file()]
+    missing = [n for n in _web_js(app) + list(WEB_CSS) if not (src / n).is_file()]
     if missing:
         raise FileNotFoundError(f"live_explorers: {', '.join(missing)} missing in {src}")
     out = Path(app.builder.outdir) / OUT_SUBDIR
-    out.mkdir(parents=True, exist_ok=True)
-    for path in sorted(src.glob("*.js")) + sorted(src.glob("*.css")):
-        shutil.copyfile(path, out / path.name)
+    for path in sorted(src.rglob("*.js")) + sorted(src.rglob("*.css")):
+        dest = out / path.relative_to(src)
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, dest)
 
 
 def _strip_anywidget_state(app: Any, pagename: str) -> None:
@@ -100,7 +112,7 @@ def _page_context(app: Any, pagename: str, templatename: str, context: dict,
     for name in WEB_CSS:
         app.add_css_file(f"../{OUT_SUBDIR}/{name}", priority=401)
     app.add_js_file(UPLOT_JS, priority=400)
-    for i, name in enumerate(WEB_JS):
+    for i, name in enumerate(_web_js(app)):
         app.add_js_file(f"../{OUT_SUBDIR}/{name}", priority=401 + i)
 
 
@@ -116,7 +128,8 @@ def _repository_role(name, rawtext, text, lineno, inliner, options=None, content
 
 
 def setup(app: Any) -> dict[str, Any]:
-    # The folder holding solver.js, explorers.js, explorers.css, relative to the config.
+    # The folder holding manifest.txt, the scripts it lists and explorers.css, relative
+    # to the config.
     app.add_config_value("impactlab_web_dir", "web/src", "html")
     app.add_config_value("impactlab_repository_url", "", "env")
     app.add_role("repository", _repository_role)

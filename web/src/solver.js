@@ -1190,6 +1190,37 @@
     return Math.PI / (d.omega * Math.sqrt((1.0 - d.alpha) * (1.0 + d.alpha)));
   }
 
+  /**
+   * Rigid-body peak acceleration over the contact, as impactlab.rigid.RigidBody's
+   * t_peak_accel / peak_accel: the largest |y_tt| among t = 0 (y_tt = -2 alpha omega V),
+   * the first stationary point of y_tt, eq. (16), t_E = (3 arccos(alpha) - pi)/(omega
+   * sqrt(1 - alpha^2)) for alpha < 1/2 (3 h(alpha)/omega otherwise, h the continuation of
+   * arccos(alpha)/sqrt(1 - alpha^2)), if it lies in the contact, and the end of contact
+   * (eq. (15), alpha < 1). Ties go to the earlier time.
+   * Returns {t, value} with value the signed y_tt (negative: deceleration).
+   */
+  function rigidPeak(params) {
+    var d = derived(checkParams(params));
+    var al = d.alpha, om = d.omega, tE;
+    if (al < 0.5) {
+      var be = Math.sqrt((1.0 - al) * (1.0 + al));
+      tE = (3.0 * Math.atan2(be, al) - Math.PI) / (be * om);
+    } else {
+      var hh;
+      if (al < 1.0) hh = Math.acos(al) / Math.sqrt((1.0 - al) * (1.0 + al));
+      else if (al === 1.0) hh = 1.0;
+      else { var g = Math.sqrt((al - 1.0) * (al + 1.0)); hh = Math.asinh(g) / g; }
+      tE = 3.0 * hh / om;
+    }
+    var dur = rigidContact(params);
+    var cands = [0.0];
+    if (dur === null || tE <= dur) cands.push(tE);
+    if (dur !== null) cands.push(dur);
+    var vals = rigidAcceleration(params, cands), best = 0;
+    for (var i = 1; i < cands.length; i++) if (Math.abs(vals[i]) > Math.abs(vals[best])) best = i;
+    return { t: cands[best], value: vals[best] };
+  }
+
   var solver = {
     DEFAULT_T_MAX: DEFAULT_T_MAX,
     METHODS: METHODS.slice(),
@@ -1198,6 +1229,7 @@
     fieldAt: fieldAt,
     rigidAcceleration: rigidAcceleration,
     rigidContact: rigidContact,
+    rigidPeak: rigidPeak,
     // internals, exported for the tests
     _internal: {
       cellsPerHalf: cellsPerHalf,

@@ -1,6 +1,6 @@
 """Move every control of the three explorers on web/demo.html in headless chromium.
 
-A check to run by hand while working on web/src/explorers.js (not part of make test: the
+A check to run by hand while working on web/src/explorers/ (not part of make test: the
 book's browser tests cover the built pages). It opens the demo page from disk (``file``,
 the default) or from ``python -m http.server`` (``http``), at 1280 and 390 px: every
 slider of every explorer to both ends and back, every preset, the method picker, the

@@ -1,4 +1,4 @@
-// Tests of the pure logic of web/src/explorers.js (node --test): number formatting, the
+// Tests of the pure logic of the explorers, web/src/explorers/*.js (node --test): number formatting, the
 // URL hash contract, decimation, joining series, the comparison's verdict, preset matching
 // and the slider scales. The DOM side is driven in chromium (benchmarks/ and the book's
 // browser tests).
@@ -6,7 +6,7 @@
 const test = require("node:test");
 const assert = require("node:assert/strict");
 
-require("../src/explorers.js");
+require("./load.js").loadAll();
 const I = globalThis.ImpactLab.explorers._internals;
 const spec = I.specFor();
 const EXPLORER_KEYS = { mu: { spec: spec.mu }, K: { spec: spec.K }, zeta: { spec: spec.zeta }, V: { spec: spec.V } };
@@ -257,4 +257,52 @@ test("colour map: blue at -1, white-ish at 0, red at +1", () => {
   I.colour(0, px, 0); assert.deepEqual(px, [5, 48, 97, 255]);
   I.colour(0.5, px, 0); assert.deepEqual(px, [247, 247, 247, 255]);
   I.colour(1, px, 0); assert.deepEqual(px, [103, 0, 31, 255]);
+});
+
+// The comparison's plane: the two cases' labels never overlap each other or either marker.
+// Geometry checked here on its own: a label is the rectangle [x, x + w] x [y, y + h]; it
+// overlaps a marker (a disc) if the rectangle's nearest point to the centre is closer than r.
+test("placeLabels: labels clear of each other and of the markers, inside the plot", () => {
+  const placeLabels = globalThis.ImpactLab.explorers._lib.placeLabels;
+  const box = { left: 50, top: 10, width: 600, height: 300 };
+  const r = rng(7);
+  const rectsOverlap = (a, b) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+  const discOverlap = (a, m) => {
+    const nx = Math.min(Math.max(m.x, a.x), a.x + a.w), ny = Math.min(Math.max(m.y, a.y), a.y + a.h);
+    return (nx - m.x) ** 2 + (ny - m.y) ** 2 < m.r * m.r;
+  };
+  const cases = [];
+  // the reported case: two close points, and the same point twice
+  cases.push([{ x: 300, y: 150 }, { x: 306, y: 153 }], [{ x: 300, y: 150 }, { x: 300, y: 150 }]);
+  // near the corners and edges of the plot
+  cases.push([{ x: 52, y: 12 }, { x: 60, y: 15 }], [{ x: 648, y: 308 }, { x: 640, y: 300 }],
+             [{ x: 648, y: 12 }, { x: 52, y: 308 }]);
+  for (let i = 0; i < 3000; i++) {
+    const a = { x: box.left + box.width * r(), y: box.top + box.height * r() };
+    const d = r() < 0.5 ? 40 * r() : 400 * r(), th = 2 * Math.PI * r();
+    const b = { x: Math.min(box.left + box.width, Math.max(box.left, a.x + d * Math.cos(th))),
+                y: Math.min(box.top + box.height, Math.max(box.top, a.y + d * Math.sin(th))) };
+    cases.push([a, b]);
+  }
+  for (const pts of cases) {
+    const marks = pts.map((p) => ({ x: p.x, y: p.y, r: 7 }));
+    const sizes = [{ w: 40 + 60 * r(), h: 14 }, { w: 40 + 60 * r(), h: 14 }];
+    const at = placeLabels(marks, sizes, box, 4);
+    assert.equal(at.length, 2);
+    const rects = at.map((a, i) => ({ x: a.x, y: a.y, w: sizes[i].w, h: sizes[i].h }));
+    const what = JSON.stringify({ marks, sizes, at });
+    assert.ok(!rectsOverlap(rects[0], rects[1]), "labels overlap: " + what);
+    for (const a of rects) {
+      for (const m of marks) assert.ok(!discOverlap(a, m), "a label covers a marker: " + what);
+      assert.ok(a.x >= box.left && a.y >= box.top && a.x + a.w <= box.left + box.width &&
+                a.y + a.h <= box.top + box.height, "a label leaves the plot: " + what);
+    }
+  }
+  // a plot too small to hold both labels: still clear of each other and of the markers
+  const tiny = { left: 0, top: 0, width: 30, height: 20 };
+  const marks = [{ x: 10, y: 10, r: 7 }, { x: 14, y: 11, r: 7 }];
+  const sizes = [{ w: 50, h: 14 }, { w: 50, h: 14 }];
+  const rects = placeLabels(marks, sizes, tiny, 4).map((a, i) => ({ x: a.x, y: a.y, w: sizes[i].w, h: sizes[i].h }));
+  assert.ok(!rectsOverlap(rects[0], rects[1]));
+  for (const a of rects) for (const m of marks) assert.ok(!discOverlap(a, m));
 });

@@ -452,3 +452,44 @@ test("rigid body against closed forms derived by hand", () => {
     relClose(solver.rigidAcceleration(p, 0), -2 * al * om, 1e-14, `y_tt(0) zeta=${zeta}`);
   }
 });
+
+// rigidPeak (the rigid body's peak |y_tt| over the contact, impactlab.rigid.RigidBody's
+// peak_accel) against values found without the code under test. With mu = 3, K = 4/3
+// (omega = 1, alpha = zeta/2) and V = 0.7:
+//   alpha = 0: y_tt = -V sin t, largest |y_tt| = V at t = pi/2 (omega t = pi/2);
+//   alpha > 1/2: |y_tt| is largest at t = 0, value -2 alpha omega V;
+//   0 < alpha < 1/2: a brute-force search of |y_tt| over [0, t_c] on a fine grid, using
+//     y = V e^{-alpha t} sin(b t)/b, b = sqrt(1 - alpha^2), y_tt = -2 alpha y_t - y.
+test("rigidPeak against closed forms and a brute-force search", () => {
+  const mu = 3, K = 4 / 3, V = 0.7;
+  let pk = solver.rigidPeak({ mu, K, zeta: 0, V });
+  relClose(pk.t, Math.PI / 2, 1e-14, "alpha = 0: t");
+  relClose(pk.value, -V, 1e-14, "alpha = 0: value");
+  for (const zeta of [1.2, 1.6, 2, 4, 7]) {
+    const al = zeta / 2;
+    pk = solver.rigidPeak({ mu, K, zeta, V });
+    assert.equal(pk.t, 0, `alpha = ${al}: t`);
+    relClose(pk.value, -2 * al * V, 1e-14, `alpha = ${al}: value`);
+  }
+  // another omega: mu = 0.5, K = 0.01 (omega^2 = 0.005/1.5), alpha = 0.8 -> t = 0
+  const om = Math.sqrt(0.005 / 1.5);
+  pk = solver.rigidPeak({ mu: 0.5, K: 0.01, zeta: 0.8 * Math.sqrt(1.5), V: 1 });
+  assert.equal(pk.t, 0);
+  relClose(pk.value, -2 * 0.8 * om, 1e-14, "alpha = 0.8, omega != 1");
+  for (const al of [0.05, 0.2, 0.35, 0.45]) {
+    const b = Math.sqrt(1 - al * al), tc = Math.PI / b, n = 400000;
+    let best = 0, bestT = 0, bestV = 0;
+    for (let i = 0; i <= n; i++) {
+      const t = (tc * i) / n, e = Math.exp(-al * t);
+      const y = (V * e * Math.sin(b * t)) / b;
+      const yt = V * e * (Math.cos(b * t) - (al * Math.sin(b * t)) / b);
+      const ytt = -2 * al * yt - y;
+      if (Math.abs(ytt) > best) { best = Math.abs(ytt); bestT = t; bestV = ytt; }
+    }
+    pk = solver.rigidPeak({ mu, K, zeta: 2 * al, V });
+    assert.ok(Math.abs(pk.t - bestT) <= 2 * tc / n, `alpha = ${al}: t ${pk.t} vs ${bestT}`);
+    relClose(pk.value, bestV, 1e-9, `alpha = ${al}: value`);
+    assert.ok(pk.value < 0 && Math.abs(pk.value) >= best, `alpha = ${al}: not below the grid's max`);
+  }
+  assert.throws(() => solver.rigidPeak({ mu: -1, K, zeta: 0, V }), /mu/);
+});

@@ -111,19 +111,18 @@
     return om * V * Math.exp(r1 * tau) * (r1 * r1 * F - 2 * al * Math.exp(-2 * gg * tau));
   }
   function rigidContact(p) {
+    var q = rigidParts(p), om = q.om, al = q.al;
+    return al < 1 ? Math.PI / (om * Math.sqrt((1 - al) * (1 + al))) : null;
+  }
+  // the peak in closed form (impactlab.rigid.RigidBody.peak_accel's docstring)
+  function rigidPeak(p) {
     var q = rigidParts(p), om = q.om, al = q.al, V = p.V;
-    var dur = al < 1 ? Math.PI / (om * Math.sqrt((1 - al) * (1 + al))) : null;
-    var tp = 0, val = -2 * al * om * V;
-    if (al < 0.5) {
-      var be = Math.sqrt(1 - al * al);
-      tp = (3 * Math.acos(al) - Math.PI) / (om * be);
-      val = -om * V * Math.exp(-al * om * tp);
-    }
-    void tp; void val;
-    return dur;
+    if (al >= 0.5) return { t: 0, value: -2 * al * om * V };
+    var be = Math.sqrt(1 - al * al), tp = (3 * Math.acos(al) - Math.PI) / (om * be);
+    return { t: tp, value: -om * V * Math.exp(-al * om * tp) };
   }
 
   IL.solver = { isStub: true, DEFAULT_T_MAX: DEFAULT_T_MAX, checkParams: checkParams,
                 solve: solve, fieldAt: fieldAt, rigidAcceleration: rigidAcceleration,
-                rigidContact: rigidContact };
+                rigidContact: rigidContact, rigidPeak: rigidPeak };
 })(typeof globalThis !== "undefined" ? globalThis : this);

@@ -1,9 +1,11 @@
 """Where the explorers' browser code lives, and the two ways it is shipped.
 
 One front end serves the book and JupyterLab: the classic scripts in the repository's
-``web/src/`` (``solver.js``, the port of ``fd-hermite``/``fd-improved``, and
-``explorers.js`` with ``explorers.css``, which draw with uPlot) define
-``globalThis.ImpactLab.solver`` and ``globalThis.ImpactLab.explorers``. uPlot is not in
+``web/src/`` (``solver.js``, the port of ``fd-hermite``/``fd-improved``, and the files of
+``explorers/`` with ``explorers.css``, which draw with uPlot) define
+``globalThis.ImpactLab.solver`` and ``globalThis.ImpactLab.explorers``. Their load order
+is defined once, in ``web/src/manifest.txt`` (one path per line, relative to ``web/src/``),
+read here, by the book's extension and by the node tests. uPlot is not in
 the repository: the Makefile vendors it from npm into ``.vendor/site/_vendor/uplot/``
 (``make vendor``).
 
@@ -18,7 +20,7 @@ Finding the files
 -----------------
 The package is installed editable (``pip install -e .``, as ``make install`` does), so
 the repository root is three levels above this package: ``web/`` and ``.vendor/`` are
-found there. Set ``IMPACTLAB_WEB_DIR`` (the folder holding ``src/solver.js``) and
+found there. Set ``IMPACTLAB_WEB_DIR`` (the folder holding ``src/manifest.txt``) and
 ``IMPACTLAB_UPLOT_DIR`` (the folder holding ``uPlot.iife.min.js``) to use another copy.
 The files are read on first use, and again whenever one of them changed on disk.
 """
@@ -34,6 +36,7 @@ __all__ = [
     "REPO_ROOT",
     "web_dir",
     "uplot_dir",
+    "read_manifest",
     "script_files",
     "esm_source",
     "css_source",
@@ -43,16 +46,44 @@ __all__ = [
 #: The source checkout this package is installed from (editable install).
 REPO_ROOT = Path(__file__).resolve().parents[3]
 
-#: The browser files, in load order, relative to ``web_dir()`` / ``uplot_dir()``.
+#: The browser files, relative to ``web_dir()`` / ``uplot_dir()``; the scripts of
+#: ``web/src/`` are those of :data:`MANIFEST`, in its order.
 UPLOT_JS = "uPlot.iife.min.js"
 UPLOT_CSS = "uPlot.min.css"
-WEB_JS = ("src/solver.js", "src/explorers.js")
+MANIFEST = "src/manifest.txt"
 WEB_CSS = ("src/explorers.css",)
 
 
 def web_dir() -> Path:
-    """The folder holding ``src/solver.js`` and ``src/explorers.js``."""
+    """The folder holding ``src/manifest.txt`` and the scripts it lists."""
     return Path(os.environ.get("IMPACTLAB_WEB_DIR") or REPO_ROOT / "web")
+
+
+def read_manifest(path: Path) -> list[str]:
+    """The script paths listed in a manifest (``web/src/manifest.txt``), in order.
+
+    One path per line, relative to the manifest's folder; blank lines and lines starting
+    with ``#`` are skipped.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the manifest is missing.
+    ValueError
+        If it lists no file, or a path that is absolute or leaves its folder.
+    """
+    if not path.is_file():
+        raise FileNotFoundError(
+            f"explorer front end: {path} is missing; the explorers' browser code lives in "
+            "the repository's web/src/; set IMPACTLAB_WEB_DIR if this package is not "
+            "installed from a checkout")
+    names = [ln.strip() for ln in path.read_text(encoding="utf-8").splitlines()]
+    names = [n for n in names if n and not n.startswith("#")]
+    bad = [n for n in names if n.startswith(("/", "\\")) or ".." in Path(n).parts]
+    if bad or not names:
+        raise ValueError(f"explorer front end: {path} must list script paths relative to "
+                         f"its folder, one per line; got {bad or 'none'}")
+    return names
 
 
 def uplot_dir() -> Path:
@@ -69,7 +100,8 @@ def script_files() -> dict[str, list[Path]]:
     FileNotFoundError
         If one is missing, naming it and how to get it.
     """
-    js = [uplot_dir() / UPLOT_JS] + [web_dir() / f for f in WEB_JS]
+    manifest = web_dir() / MANIFEST
+    js = [uplot_dir() / UPLOT_JS] + [manifest.parent / f for f in read_manifest(manifest)]
     css = [uplot_dir() / UPLOT_CSS] + [web_dir() / f for f in WEB_CSS]
     for path in js + css:
         if not path.is_file():
@@ -89,7 +121,7 @@ def _read(paths: list[Path]) -> tuple[tuple, list[str]]:
 
 
 # The anywidget module: the classic scripts run first (in module scope: the uPlot build
-# declares `var uPlot`, which is made global for explorers.js), then `render` mounts the
+# declares `var uPlot`, which is made global for the explorers), then `render` mounts the
 # same explorer as the book page and syncs the parameters with the Python traits.
 _ESM_TAIL = r"""
 ;globalThis.uPlot = globalThis.uPlot || (typeof uPlot !== "undefined" ? uPlot : undefined);
@@ -140,11 +172,11 @@ export default { render };
 
 
 def esm_source() -> str:
-    """The anywidget ES module: uPlot, solver.js and explorers.js, then ``render``."""
+    """The anywidget ES module: uPlot and the manifest's scripts, then ``render``."""
     stamp, texts = _read(script_files()["js"])
     key = ("esm", stamp)
     if key not in _cache:
-        names = [p.name for p in script_files()["js"]]
+        names = [p.relative_to(p.parents[1]).as_posix() for p in script_files()["js"]]
         parts = [f"// ---- {n}\n{t}\n" for n, t in zip(names, texts, strict=True)]
         _cache[key] = "".join(parts) + _ESM_TAIL
     return _cache[key]
@@ -189,8 +221,8 @@ _MOUNT = r"""(function () {
     return out;
   }
   function go() {
-    if (!(window.ImpactLab && window.ImpactLab.explorers)) {
-      el.textContent = "The explorer's scripts did not load (explorers.js).";
+    if (!(window.ImpactLab && window.ImpactLab.explorers && window.ImpactLab.explorers.mount)) {
+      el.textContent = "The explorer's scripts did not load (web/src/explorers/).";
       return;
     }
     if (packed) opts.exact = unpack(packed);

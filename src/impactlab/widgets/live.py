@@ -3,7 +3,7 @@
 :class:`Explorer`, :class:`Comparison` and :class:`FieldView` are `anywidget
 <https://anywidget.dev>`_ widgets whose front end is the book's own browser code
 (``web/src/solver.js``, the JavaScript port of ``fd-hermite``/``fd-improved``, and
-``web/src/explorers.js``; see :mod:`impactlab.widgets.frontend`). So the notebook and
+``web/src/explorers/``; see :mod:`impactlab.widgets.frontend`). So the notebook and
 the book show the same controls, readouts and curves, computed in the browser:
 
 * in JupyterLab (or any front end with the Jupyter widget manager) the output is the
@@ -48,7 +48,7 @@ __all__ = [
 RANGES = {"mu": (0.05, 10.0), "K": (1e-4, 1.0), "zeta": (0.0, 2.0), "V": (0.005, 0.1)}
 #: V of an explorer opened on a preset (the presets have V = 1: the curves are P/V, A/V).
 DEFAULT_V = 0.03
-#: The method and time step of the live curves (the page's, ``DT`` of explorers.js, which
+#: The method and time step of the live curves (the page's, ``DT`` of explorers/format.js, which
 #: it reports as ``data-dt``); :meth:`Explorer.solution` solves at the same step.
 LIVE_METHOD = "fd-hermite"
 LIVE_DT = 0.01
