@@ -105,7 +105,7 @@ $(VENDOR_STAMP):
 	tar -xzf $(VENDOR_NPM)/jupyter-widgets-html-manager-$(HTMLMANAGER_VERSION).tgz \
 		-C $(VENDOR_SITE)/html-manager --strip-components=1 --exclude='*.map' \
 		package/dist package/LICENSE
-	@# uPlot (the live explorers' charts, web/src/explorers.js): the browser build and its CSS.
+	@# uPlot (the live explorers' charts, web/src/explorers/): the browser build and its CSS.
 	mkdir -p $(VENDOR_SITE)/uplot
 	tar -xzf $(VENDOR_NPM)/uplot-$(UPLOT_VERSION).tgz -C $(VENDOR_SITE)/uplot \
 		--strip-components=2 package/dist/uPlot.iife.min.js package/dist/uPlot.min.css

@@ -1,4 +1,4 @@
-"""Slider change to redrawn plot of the browser explorer (web/src/explorers.js), in
+"""Slider change to redrawn plot of the browser explorer (web/src/explorers/), in
 headless chromium.
 
 Opens web/demo.html from disk (uPlot from .vendor/: run ``make vendor`` first), sets the
