@@ -187,6 +187,33 @@ def test_missing_front_end_is_a_clear_error(monkeypatch, tmp_path) -> None:
         Explorer("fig4")
 
 
+def test_scripts_follow_the_manifest(monkeypatch, tmp_path) -> None:
+    """The widget's scripts are the manifest's, in its order; comments and blank lines
+    are skipped; a path leaving web/src/ or a listed file that is missing is an error."""
+    src = tmp_path / "src"
+    (src / "explorers").mkdir(parents=True)
+    for name in ("b.js", "explorers/a.js"):
+        (src / name).write_text(f"// {name}\n", encoding="utf-8")
+    (src / "explorers.css").write_text("", encoding="utf-8")
+    manifest = src / "manifest.txt"
+    manifest.write_text("# order\n\nb.js\n  explorers/a.js  \n", encoding="utf-8")
+    monkeypatch.setenv("IMPACTLAB_WEB_DIR", str(tmp_path))
+    js = frontend.script_files()["js"]
+    assert js[1:] == [src / "b.js", src / "explorers" / "a.js"]
+    assert js[0].name == "uPlot.iife.min.js"
+    esm = frontend.esm_source()
+    assert esm.index("// ---- b.js") < esm.index("// ---- explorers/a.js")
+    manifest.write_text("b.js\n../x.js\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="relative to its folder"):
+        frontend.script_files()
+    manifest.write_text("# nothing\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="got none"):
+        frontend.script_files()
+    manifest.write_text("b.js\nc.js\n", encoding="utf-8")
+    with pytest.raises(FileNotFoundError, match="c.js is missing"):
+        frontend.script_files()
+
+
 # ---------------------------------------------------------------- the exact data
 
 

@@ -176,7 +176,9 @@ def esm_source() -> str:
     stamp, texts = _read(script_files()["js"])
     key = ("esm", stamp)
     if key not in _cache:
-        names = [p.relative_to(p.parents[1]).as_posix() for p in script_files()["js"]]
+        src = (web_dir() / MANIFEST).parent
+        names = [p.relative_to(src).as_posix() if p.is_relative_to(src) else p.name
+                 for p in script_files()["js"]]
         parts = [f"// ---- {n}\n{t}\n" for n, t in zip(names, texts, strict=True)]
         _cache[key] = "".join(parts) + _ESM_TAIL
     return _cache[key]

@@ -84,7 +84,7 @@
   function uplot() {
     var U = root.uPlot;
     if (typeof U !== "function") {
-      throw new Error("uPlot is not loaded: include _vendor/uplot/uPlot.iife.min.js before explorers.js");
+      throw new Error("uPlot is not loaded: include _vendor/uplot/uPlot.iife.min.js before the explorers (web/src/manifest.txt)");
     }
     return U;
   }

@@ -22,7 +22,7 @@
   function solver() {
     var s = IL.solver;
     if (!s || typeof s.solve !== "function") {
-      throw new Error("ImpactLab.solver is not loaded: include solver.js before explorers.js");
+      throw new Error("ImpactLab.solver is not loaded: load solver.js before the explorers (web/src/manifest.txt)");
     }
     return s;
   }
