@@ -34,6 +34,26 @@ def _text(path: Path) -> str:
     return _norm(html.unescape(re.sub(r"<[^>]+>", "", raw)))
 
 
+def _text_without_solutions(path: Path) -> str:
+    """A page's text with every solution block (a balanced <div class="solution ...">) cut."""
+    raw = path.read_text(errors="replace")
+    out, pos = [], 0
+    for m in re.finditer(r'<div class="solution', raw):
+        if m.start() < pos:
+            continue
+        depth, end = 0, len(raw)
+        for tag in re.finditer(r"<(/?)div\b", raw[m.start():]):
+            depth += -1 if tag.group(1) else 1
+            if depth == 0:
+                end = m.start() + tag.end()
+                break
+        out.append(raw[pos:m.start()])
+        pos = end
+    out.append(raw[pos:])
+    raw = re.sub(r"<(script|style)\b.*?</\1>", " ", "".join(out), flags=re.S)
+    return _norm(html.unescape(re.sub(r"<[^>]+>", "", raw)))
+
+
 def _fragments(body: str) -> list[str]:
     """Distinctive pieces of a solution: plain prose runs and code lines."""
     out = []
@@ -96,8 +116,9 @@ def _distinctive(instructor_text):
         assert page in instructor_text, f"{page} not built"
         for frag in frags:
             assert frag in instructor_text[page], f"{label}: {frag!r} missing (instructor)"
-        keep = [f for f in frags
-                if not any(f in t for p, t in instructor_text.items() if p != page)]
+        outside = _text_without_solutions(page)  # the chapter's own text and code
+        keep = [f for f in frags if f not in outside
+                and not any(f in t for p, t in instructor_text.items() if p != page)]
         assert keep, f"{label}: no fragment unique to its solution"
         out.append((label, keep))
     return out
