@@ -61,6 +61,7 @@ def _copy_assets(app: Any) -> None:
     if missing:
         raise FileNotFoundError(f"live_explorers: {', '.join(missing)} missing in {src}")
     out = Path(app.builder.outdir) / OUT_SUBDIR
+    shutil.rmtree(out, ignore_errors=True)  # no file left over from an older layout
     for path in sorted(src.rglob("*.js")) + sorted(src.rglob("*.css")):
         dest = out / path.relative_to(src)
         dest.parent.mkdir(parents=True, exist_ok=True)
