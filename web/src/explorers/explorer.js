@@ -221,7 +221,10 @@
     }
     rows[0][1].push(rig.duration !== null ? fmt(rig.duration) : "never rebounds (α ≥ 1)");
     rows[1][1].push(rig.peak ? fmt(Math.abs(rig.peak.value) / p.V) + " at t = " + fmt(rig.peak.t) : "–");
-    rows[2][1].push("(no fluid)");
+    // The rigid body is the incompressible fluid (book/rigid.md, "rigid-incompressible"):
+    // its contrecoup pressure is P(0,t) = y_tt/2, most negative at the peak deceleration.
+    rows[2][1].push(rig.peak && rig.peak.value < 0
+      ? fmt(rig.peak.value / (2 * p.V)) + " at t = " + fmt(rig.peak.t) + " (y<sub>tt</sub>/2)" : "–");
     var head = "<tr><th></th>" + cols.map(function (c) { return "<th>" + c + "</th>"; }).join("") + "</tr>";
     var body = rows.map(function (row) {
       return "<tr><th scope='row'>" + row[0] + "</th>" + row[1].map(function (v) { return "<td>" + v + "</td>"; }).join("") + "</tr>";
