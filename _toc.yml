@@ -42,7 +42,10 @@ parts:
       - file: book/explore
       - file: book/limits
         sections:
+          - file: book/limits_dissipation
+          - file: book/limits_assumptions
           - file: book/limits_estimates
+          - file: book/limits_experiment
   - caption: Appendices
     chapters:
       - file: book/paper_vs_book

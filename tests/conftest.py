@@ -1,7 +1,10 @@
-"""Shared test set-up: off-screen figures, closed after each test, and the exact
-solutions several modules check against."""
+"""Shared test set-up: off-screen figures, closed after each test, the exact solutions
+several modules check against, and the one headless chromium (and server of the built
+book) that every browser test module shares."""
 
 from __future__ import annotations
+
+import shutil
 
 import matplotlib
 
@@ -32,3 +35,36 @@ def sol4():
 def sol8():
     """The exact solution of preset fig8a (built once per module that asks for it)."""
     return solve_exact(preset("fig8a"))
+
+
+@pytest.fixture(scope="session")
+def book_url():
+    """The built book (_build/html) served on 127.0.0.1; an unbuilt book is a failure."""
+    from test_browser import HTML_DIR, require_built_book, serve
+
+    require_built_book()
+    with serve(HTML_DIR) as url:
+        yield url
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """One headless Debian chromium for the session. A fixture per test module would
+    start a second sync_playwright while the first runs, which playwright refuses."""
+    from playwright.sync_api import sync_playwright
+    from test_browser import CHROMIUM_ARGS
+
+    executable = shutil.which("chromium")
+    if executable is None:
+        pytest.fail(
+            "chromium not found on PATH: `make test` installs Debian's chromium "
+            "(`apt-get install chromium`). `playwright install` does not work here.",
+            pytrace=False,
+        )
+    with sync_playwright() as pw:
+        chromium = pw.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS,
+                                      headless=True)
+        try:
+            yield chromium
+        finally:
+            chromium.close()

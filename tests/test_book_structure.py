@@ -17,14 +17,11 @@ from pathlib import Path
 
 import pytest
 import yaml
-from test_browser import (  # noqa: F401  (fixtures: book_url, browser)
+from test_browser import (
     _LOAD_IMAGES,
     _WAIT_FOR_MATHJAX,
-    CHROMIUM_ARGS,
     HTML_DIR,
     ROOT,
-    book_url,
-    browser,
     require_built_book,
     toc_docnames,
 )

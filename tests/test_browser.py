@@ -13,7 +13,6 @@ from __future__ import annotations
 import contextlib
 import functools
 import http.server
-import shutil
 import threading
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -118,30 +117,9 @@ def serve(directory: Path) -> Iterator[str]:
         thread.join(timeout=5)
 
 
-@pytest.fixture(scope="session")
-def book_url() -> Iterator[str]:
-    require_built_book()
-    with serve(HTML_DIR) as url:
-        yield url
-
-
-@pytest.fixture(scope="session")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    executable = shutil.which("chromium")
-    if executable is None:
-        pytest.fail(
-            "chromium not found on PATH: `make test` installs Debian's chromium "
-            "(`apt-get install chromium`). `playwright install` does not work here.",
-            pytrace=False,
-        )
-    with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS, headless=True)
-        try:
-            yield browser
-        finally:
-            browser.close()
+# The fixtures book_url and browser are in conftest.py: one chromium for the whole
+# session, shared by every browser test module (two sync_playwright instances cannot run
+# at once in one thread).
 
 
 # ---------------------------------------------------------------- auditing one page

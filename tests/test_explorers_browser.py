@@ -28,7 +28,7 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
-from test_browser import LOCAL_HOST, SCREENSHOT_DIR, browser, serve  # noqa: F401
+from test_browser import LOCAL_HOST, SCREENSHOT_DIR, serve
 
 from impactlab import Params
 from impactlab.fd import solve_fd

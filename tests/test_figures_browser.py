@@ -12,11 +12,9 @@ import re
 from pathlib import Path
 
 import pytest
-from test_browser import (  # noqa: F401  (book_url, browser: fixtures used below)
+from test_browser import (
     NOT_BUILT,
     PAGES,
-    book_url,
-    browser,
     require_built_book,
     serve,
 )

@@ -26,6 +26,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 BUILD_DIR = ROOT / "_build"
 EXECUTED = BUILD_DIR / "jupyter_execute"
+JUPYTER_CACHE = BUILD_DIR / ".jupyter_cache"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 BAD_STDERR = re.compile(r"warning|error", re.IGNORECASE)
@@ -97,6 +98,20 @@ def executed(docname: str) -> dict:
     return json.loads(path.read_text(encoding="utf-8"))
 
 
+def cached_execution(nb: dict) -> bool:
+    """True if the build's jupyter cache holds an executed notebook with nb's code."""
+    import nbformat
+    from jupyter_cache import get_cache
+
+    if not JUPYTER_CACHE.is_dir():
+        return False
+    try:
+        get_cache(str(JUPYTER_CACHE)).match_cache_notebook(nbformat.from_dict(nb))
+    except KeyError:
+        return False
+    return True
+
+
 def code_cells(nb: dict) -> list[dict]:
     return [c for c in nb["cells"] if c["cell_type"] == "code"]
 
@@ -126,7 +141,15 @@ def test_chapter_was_executed(docname: str) -> None:
         f"{docname}: the executed notebook is not of the current source (stale build); "
         "rebuild with `make book`")
     unexecuted = [i for i, c in enumerate(code_cells(nb)) if c.get("execution_count") is None]
-    assert not unexecuted, f"{docname}: code cells {unexecuted} were not executed"
+    if unexecuted and len(unexecuted) == len(built):
+        # Outputs merged from jupyter-cache (the chapter's code did not change since it was
+        # last executed) carry no execution counts: the cache strips them. Then the cache
+        # must hold an execution of exactly this code.
+        assert cached_execution(nb), (
+            f"{docname}: no code cell has an execution count and the jupyter cache "
+            f"({JUPYTER_CACHE}) holds no execution of this code")
+    else:
+        assert not unexecuted, f"{docname}: code cells {unexecuted} were not executed"
 
 
 @pytest.mark.parametrize("docname", CHAPTERS)

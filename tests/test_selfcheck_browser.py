@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from impactlab_instructor import answers
 from impactlab_instructor.catalogue import exercises
-from test_browser import CHROMIUM_ARGS, serve
+from test_browser import serve
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDENT = ROOT / "_build" / "student" / "_build" / "html"
@@ -33,21 +33,6 @@ def student_url():
         pytest.fail(f"{STUDENT} is not built: run `make book-student` first", pytrace=False)
     with serve(STUDENT) as url:
         yield url
-
-
-@pytest.fixture(scope="module")
-def browser():
-    import shutil
-
-    from playwright.sync_api import sync_playwright
-
-    exe = shutil.which("chromium") or "/usr/bin/chromium"
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS, headless=True)
-        try:
-            yield b
-        finally:
-            b.close()
 
 
 def _verdict(page, box, text):
