@@ -129,11 +129,13 @@ $(SRC_STAMP): $(SRC_INPUTS)
 	$(BUILD_LOCK) rm -rf $(JUPYTER_CACHE) $(BUILD_DIR)/.doctrees $(BUILD_DIR)/student/_build/.doctrees
 	touch $@
 
-# Incremental: Sphinx re-reads the chapters whose source changed, and jupyter-cache
-# re-executes a chapter only if its code changed. -W -n --keep-going: every warning (and
-# broken reference) is an error, but all of them are reported in one run.
+# --all: Sphinx re-reads and re-writes every page (an incremental Sphinx build leaves stale
+# navigation in the pages it does not rewrite, e.g. a renamed or added section), but
+# jupyter-cache re-executes a chapter only if its code changed, so an edit re-executes the
+# edited chapter only. -W -n --keep-going: every warning (and broken reference) is an
+# error, but all of them are reported in one run.
 $(BOOK_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(SRC_STAMP) $(BOOK_INPUTS)
-	$(BUILD_LOCK) $(JB) build . -W -n --keep-going
+	$(BUILD_LOCK) $(JB) build . --all -W -n --keep-going
 	test -f $(HTML_INDEX)
 	test -f $(BUILD_DIR)/html/_vendor/mathjax/es5/tex-mml-chtml.js
 	touch $@
@@ -154,7 +156,7 @@ $(STUDENT_STAMP): $(INSTALL_STAMP) $(VENDOR_STAMP) $(SRC_STAMP) $(BOOK_INPUTS)
 	c['title'] += ' (student edition)'; cfg = c['sphinx']['config']; \
 	cfg.update(impactlab_student_edition=True, html_copy_source=False, \
 	html_show_sourcelink=False); yaml.safe_dump(c, open('$(STUDENT_CFG)', 'w'))"
-	$(BUILD_LOCK) $(JB) build . -W -n --keep-going --config $(STUDENT_CFG) \
+	$(BUILD_LOCK) $(JB) build . --all -W -n --keep-going --config $(STUDENT_CFG) \
 		--path-output $(STUDENT_DIR)
 	test -f $(STUDENT_DIR)/_build/html/index.html
 	touch $@
