@@ -67,3 +67,20 @@ def test_one_citation_style():
     assert all(re.search(r"\b(1[89]|20)\d\d[a-z]?$", label) for label in labels), labels
     intro = (EDITIONS["instructor"] / "book" / "intro.html").read_text(encoding="utf-8")
     assert "Liu and von Rosenberg" in intro and "LvR73" not in intro
+
+
+@pytest.mark.parametrize("width", [1280, 390])
+def test_one_search_box(browser, book_url, width):
+    """One visible search control per page, at desktop and at phone width."""
+    page = browser.new_page(viewport={"width": width, "height": 800})
+    try:
+        page.goto(book_url + "book/model.html")
+        visible = page.evaluate(
+            """() => Array.from(document.querySelectorAll(
+                   '.search-button-field, .search-button, input[type=search]'))
+               .filter(e => { const r = e.getBoundingClientRect(), s = getComputedStyle(e);
+                              return r.width > 0 && r.height > 0 && s.visibility !== 'hidden'; })
+               .length""")
+    finally:
+        page.close()
+    assert visible == 1, f"{visible} search controls visible at {width} px"
