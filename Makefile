@@ -30,6 +30,9 @@ CONSTRAINTS := constraints-book.txt
 # Stamp files: re-install only when pyproject.toml or the constraints change. The stamp
 # lives inside the venv, so deleting the venv also forces a re-install.
 INSTALL_STAMP := $(VENV)/.impactlab-install.stamp
+# Otter-Grader (extra `assignments`) for `make assignments` and the tests. Defined here,
+# before `test:` names it: make expands a rule's prerequisites where it reads the rule.
+ASSIGN_STAMP := $(VENV)/.impactlab-assignments.stamp
 
 # JavaScript served by the built site itself (no CDN). Fetched from the npm registry with
 # `npm pack`, unpacked into .vendor/site/_vendor/, which _config.yml lists in
@@ -259,7 +262,6 @@ lab-student: $(LAB_STAMP) $(STUDENT_STAMP)
 # (assignments/export.py), in _build/assignments/<chapter>/{student,autograder}/. Otter is
 # installed here and for the tests only (extra `assignments`, pinned in the constraints).
 # Grade without Docker: .venv/bin/otter run -a <autograder zip> <submission.ipynb>.
-ASSIGN_STAMP := $(VENV)/.impactlab-assignments.stamp
 ASSIGN_DIR   := $(BUILD_DIR)/assignments
 
 $(ASSIGN_STAMP): $(INSTALL_STAMP) pyproject.toml $(CONSTRAINTS)
